@@ -1,0 +1,257 @@
+//! Errors of the whole core. Every variant carries the field it is about and, where a
+//! value is involved, its unit and allowed range, so the CLI can print a useful line
+//! and the web page can mark the exact input (`{ field, message }`).
+
+use std::fmt;
+
+use serde::Serialize;
+
+use crate::units::Quantity;
+
+/// Result alias used across the core.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Everything that can go wrong, from a malformed scenario to a solver budget.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Error {
+    /// A value outside its physical or numerical range. `value`, `min`, `max` are SI.
+    OutOfRange {
+        field: String,
+        value: f64,
+        min: f64,
+        max: f64,
+        quantity: Quantity,
+    },
+    /// NaN or infinite.
+    NotFinite { field: String, quantity: Quantity },
+    /// A unit string that is unknown, or known but of another quantity.
+    BadUnit {
+        field: String,
+        unit: String,
+        quantity: Quantity,
+    },
+    /// A required field is absent.
+    Missing { field: String },
+    /// A field the scenario format does not have (catches typos).
+    Unknown { field: String },
+    /// Any other malformed input: wrong JSON type, bad CSV row, unsorted table, etc.
+    Invalid { field: String, message: String },
+    /// An iteration (Jenkins P1/P2, bisection) did not converge.
+    NotConverged {
+        field: String,
+        what: String,
+        iterations: usize,
+    },
+    /// The integrator hit its step budget before the end time.
+    StepBudget { steps: usize, t_s: f64, end_s: f64 },
+    /// The integrator's step size fell below what f64 can resolve (stiff or singular).
+    StepUnderflow { t_s: f64, h_s: f64 },
+    /// The state became non-finite (overflowing physics).
+    Diverged { t_s: f64 },
+    /// The caller asked to stop.
+    Cancelled,
+}
+
+impl Error {
+    /// The input field this error belongs to ("" for run-time errors with no field).
+    pub fn field(&self) -> &str {
+        match self {
+            Error::OutOfRange { field, .. }
+            | Error::NotFinite { field, .. }
+            | Error::BadUnit { field, .. }
+            | Error::Missing { field }
+            | Error::Unknown { field }
+            | Error::Invalid { field, .. }
+            | Error::NotConverged { field, .. } => field,
+            Error::StepBudget { .. } => "solver.max_steps",
+            Error::StepUnderflow { .. } | Error::Diverged { .. } => "solver",
+            Error::Cancelled => "",
+        }
+    }
+
+    /// Shorthand for [`Error::Invalid`].
+    pub fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::Invalid {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+
+    /// Prefix the field path, e.g. `speed` inside `inputs` becomes `inputs.speed`.
+    pub fn within(self, prefix: &str) -> Self {
+        let join = |f: String| {
+            if f.is_empty() {
+                prefix.to_string()
+            } else {
+                format!("{prefix}.{f}")
+            }
+        };
+        match self {
+            Error::OutOfRange {
+                field,
+                value,
+                min,
+                max,
+                quantity,
+            } => Error::OutOfRange {
+                field: join(field),
+                value,
+                min,
+                max,
+                quantity,
+            },
+            Error::NotFinite { field, quantity } => Error::NotFinite {
+                field: join(field),
+                quantity,
+            },
+            Error::BadUnit {
+                field,
+                unit,
+                quantity,
+            } => Error::BadUnit {
+                field: join(field),
+                unit,
+                quantity,
+            },
+            Error::Missing { field } => Error::Missing { field: join(field) },
+            Error::Unknown { field } => Error::Unknown { field: join(field) },
+            Error::Invalid { field, message } => Error::Invalid {
+                field: join(field),
+                message,
+            },
+            Error::NotConverged {
+                field,
+                what,
+                iterations,
+            } => Error::NotConverged {
+                field: join(field),
+                what,
+                iterations,
+            },
+            other => other,
+        }
+    }
+
+    /// The `{ field, message }` form the page and `--json` outputs use.
+    pub fn to_field_message(&self) -> FieldMessage {
+        FieldMessage {
+            field: self.field().to_string(),
+            message: self.to_string(),
+        }
+    }
+}
+
+/// Serialisable error for the page: which input, and what to tell the user.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FieldMessage {
+    pub field: String,
+    pub message: String,
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::OutOfRange {
+                field,
+                value,
+                min,
+                max,
+                quantity,
+            } => {
+                let u = quantity.si_unit();
+                let (us, uu) = (quantity.us_unit(), quantity.us_factor());
+                write!(
+                    f,
+                    "{field}: {} {u} is out of range; allowed {} to {} {u}",
+                    g(*value),
+                    g(*min),
+                    g(*max)
+                )?;
+                if us != u {
+                    write!(f, " ({} to {} {us})", g(*min / uu), g(*max / uu))?;
+                }
+                Ok(())
+            }
+            Error::NotFinite { field, quantity } => write!(
+                f,
+                "{field}: must be a finite number ({}; e.g. \"12 {}\" or a plain number in {})",
+                quantity.name(),
+                quantity.us_unit(),
+                quantity.si_unit()
+            ),
+            Error::BadUnit {
+                field,
+                unit,
+                quantity,
+            } => write!(
+                f,
+                "{field}: unit '{unit}' is not a {} unit; use one of: {}",
+                quantity.name(),
+                quantity.unit_list()
+            ),
+            Error::Missing { field } => write!(f, "{field}: required field is missing"),
+            Error::Unknown { field } => {
+                write!(f, "{field}: unknown field (see docs/SCENARIO.md)")
+            }
+            Error::Invalid { field, message } => write!(f, "{field}: {message}"),
+            Error::NotConverged {
+                field,
+                what,
+                iterations,
+            } => write!(
+                f,
+                "{field}: {what} did not converge in {iterations} iterations"
+            ),
+            Error::StepBudget { steps, t_s, end_s } => write!(
+                f,
+                "solver.max_steps: step budget of {steps} steps used up at t = {} ms of {} ms; raise solver.max_steps, loosen solver.rtol or shorten the run",
+                g(t_s * 1e3),
+                g(end_s * 1e3)
+            ),
+            Error::StepUnderflow { t_s, h_s } => write!(
+                f,
+                "solver: step size {} s at t = {} ms is too small to make progress; the parameters make the model too stiff for f64 (check stiffness and mass values)",
+                g(*h_s),
+                g(t_s * 1e3)
+            ),
+            Error::Diverged { t_s } => write!(
+                f,
+                "solver: the response became infinite at t = {} ms; the parameters give an unstable model",
+                g(t_s * 1e3)
+            ),
+            Error::Cancelled => write!(f, "cancelled"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// Four significant figures, plain where that reads well, scientific otherwise.
+pub(crate) fn g(x: f64) -> String {
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    let a = x.abs();
+    if a != 0.0 && !(1e-3..1e7).contains(&a) {
+        format!("{x:.3e}")
+    } else {
+        let s = format!("{:.*}", sig_decimals(a, 4), x);
+        trim_zeros(s)
+    }
+}
+
+fn sig_decimals(a: f64, sig: i32) -> usize {
+    if a == 0.0 {
+        return 0;
+    }
+    let mag = a.log10().floor() as i32;
+    (sig - 1 - mag).max(0) as usize
+}
+
+fn trim_zeros(s: String) -> String {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}

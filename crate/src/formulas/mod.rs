@@ -1,0 +1,8 @@
+//! The report's closed-form formulas, one module per equation group. All arguments
+//! and results are SI; each function's doc names its equation number.
+
+pub mod flat;
+pub mod hertz;
+pub mod jenkins;
+pub mod joint;
+pub mod waves;

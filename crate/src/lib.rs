@@ -1,0 +1,23 @@
+//! railimpact: wheel/rail vertical impact loads after the Battelle/FRA report
+//! (Ahlbeck): British Rail P1/P2 joint formulas, Hertz contact, wheel-flat geometry,
+//! load-exceedance statistics, wave speeds and the 4-DOF time-domain impact model.
+//!
+//! Layers depend one way: `formulas` → `model` → `solver` → `sim`/`sweep` →
+//! `scenario` (the JSON boundary) → adapters (`bin/railimpact`, `wasm`).
+//! Inside, every value is SI `f64`; `units` converts at the boundary.
+
+pub mod error;
+pub mod exceedance;
+pub mod formulas;
+pub mod input;
+pub mod output;
+pub mod presets;
+pub mod scenario;
+pub mod units;
+pub mod validate;
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+pub use error::{Error, FieldMessage, Result};
+pub use output::Output;

@@ -1,0 +1,266 @@
+//! Scenario kinds for traffic statistics: exceedance (Eqs 11-12, Table 3-1 classes)
+//! and exceedance_table (a user's load-vs-exceedance table in the Table 3-3 layout).
+
+use crate::error::{Error, Result};
+use crate::exceedance::{self, TrafficMix, VehicleClass, AXLES_PER_MGT};
+use crate::input::{quantity_value, Obj, Range};
+use crate::output::{Cell, Column, Output, Series, Table};
+use crate::presets::{self, TABLE3_3_LOADS, TABLE3_3_MGT};
+use crate::units::{Quantity as Q, System, KIP};
+
+const LEVEL: Range = Range::new(1e-15, 0.999_999);
+const MGT: Range = Range::new(1e-3, 1e4);
+const FORCE: Range = Range::new(0.0, 1e8);
+
+fn common(o: &mut Obj<'_>) -> Result<(Vec<f64>, f64, Vec<f64>)> {
+    let mgt = o
+        .q_list("mgt", Q::Dimensionless, MGT, 50)?
+        .unwrap_or_else(|| TABLE3_3_MGT.to_vec());
+    let apm = o.q_or("axles_per_mgt", Q::Dimensionless, Range::new(1.0, 1e9), AXLES_PER_MGT)?;
+    let limits = o
+        .q_list("limits", Q::Force, Range::new(1.0, 1e8), 20)?
+        .unwrap_or_else(|| vec![75.0 * KIP, 85.0 * KIP]);
+    Ok((mgt, apm, limits))
+}
+
+fn read_classes(o: &mut Obj<'_>, cov: f64) -> Result<Vec<VehicleClass>> {
+    let path = o.path_of("classes");
+    let Some(arr) = o.array_opt("classes")? else {
+        return Ok(presets::table3_1(cov));
+    };
+    if arr.is_empty() || arr.len() > 50 {
+        return Err(Error::invalid(path, format!("expected 1 to 50 classes, found {}", arr.len())));
+    }
+    let preset = presets::table3_1(cov);
+    let mut out = Vec::with_capacity(arr.len());
+    for (i, v) in arr.iter().enumerate() {
+        let p = format!("{path}[{i}]");
+        let mut c = Obj::new(v, &p)?;
+        // start from a Table 3-1 row (1-5) if named, then override any field
+        let base = match c.count_or("table3_1_row", 1, 5, 0)? {
+            0 => None,
+            k => Some(preset[(k - 1) as usize].clone()),
+        };
+        let need = |name: &str| Error::Missing { field: format!("{p}.{name}") };
+        let name = c.str_opt("name")?.map(str::to_string);
+        let share = c.q_opt("share", Q::Dimensionless, Range::new(0.0, 1.0))?;
+        let mean = c.q_opt("mean", Q::Force, Range::new(1.0, 1e8))?;
+        let sigma = c.q_opt("sigma", Q::Force, Range::new(1e-3, 1e8))?;
+        let mean_dyn = c.q_opt("mean_dyn", Q::Force, Range::new(1e-3, 1e8))?;
+        let r = c.q_opt("r", Q::Dimensionless, Range::new(0.0, 1.0))?;
+        c.finish()?;
+        let mean_n = mean.or(base.as_ref().map(|b| b.mean_n)).ok_or_else(|| need("mean"))?;
+        out.push(VehicleClass {
+            name: name
+                .or(base.as_ref().map(|b| b.name.clone()))
+                .unwrap_or_else(|| format!("Class {}", i + 1)),
+            share: share.or(base.as_ref().map(|b| b.share)).ok_or_else(|| need("share"))?,
+            mean_n,
+            sigma_n: sigma.unwrap_or(cov * mean_n),
+            mean_dyn_n: mean_dyn.or(base.as_ref().map(|b| b.mean_dyn_n)).ok_or_else(|| need("mean_dyn"))?,
+            r: r.or(base.as_ref().map(|b| b.r)).ok_or_else(|| need("r"))?,
+        });
+    }
+    if out.iter().map(|c| c.share).sum::<f64>() <= 0.0 {
+        return Err(Error::invalid(path, "the class shares sum to zero"));
+    }
+    Ok(out)
+}
+
+fn per_year_table(title: &str, limits: &[f64], mgt: &[f64], apm: f64, e_of: impl Fn(f64) -> f64) -> Table {
+    let mut columns = vec![
+        Column::new("load", "Load", Q::Force),
+        Column::new("exceedance", "Fraction of axles above", Q::Dimensionless),
+    ];
+    for m in mgt {
+        columns.push(Column::new(&format!("per_year_{m}mgt"), &format!("Per year at {m} MGT"), Q::Dimensionless));
+    }
+    let rows = limits
+        .iter()
+        .map(|&f| {
+            let e = e_of(f);
+            let mut r = vec![Cell::Num(f), Cell::Num(e)];
+            r.extend(mgt.iter().map(|&m| Cell::Num(exceedance::per_year(e, m, apm))));
+            r
+        })
+        .collect();
+    Table {
+        key: "per_year".into(),
+        title: title.into(),
+        columns,
+        rows,
+    }
+}
+
+fn table33_out(key: &str, title: &str, pairs: &[(f64, f64)], mgt: &[f64], apm: f64) -> Table {
+    let mut columns = vec![
+        Column::new("level_pct", "% level exceeded", Q::Dimensionless),
+        Column::new("axles_between", "Axles between exceedances", Q::Dimensionless),
+        Column::new("load", "Vertical wheel/rail load", Q::Force),
+    ];
+    for m in mgt {
+        columns.push(Column::new(&format!("days_{m}mgt"), &format!("Days between, {m} MGT"), Q::Dimensionless));
+    }
+    let rows = exceedance::table33(pairs, mgt, apm)
+        .into_iter()
+        .map(|r| {
+            let mut v = vec![Cell::Num(100.0 * r.level), Cell::Num(r.axles_between), Cell::Num(r.load_n)];
+            v.extend(r.days.into_iter().map(Cell::Num));
+            v
+        })
+        .collect();
+    Table {
+        key: key.into(),
+        title: title.into(),
+        columns,
+        rows,
+    }
+}
+
+pub(super) fn exceedance(mut o: Obj<'_>, sys: System) -> Result<Output> {
+    o.choice("preset", &["table3_1"], "table3_1")?;
+    let cov = o.q_or("cov", Q::Dimensionless, Range::new(1e-3, 2.0), 0.16)?;
+    let classes = read_classes(&mut o, cov)?;
+    let (mgt, apm, limits) = common(&mut o)?;
+    let levels = o
+        .q_list("levels", Q::Dimensionless, LEVEL, 40)?
+        .unwrap_or_else(|| TABLE3_3_LOADS.iter().map(|p| p.0).collect());
+    let f_max = o.q_or("curve_max_load", Q::Force, Range::new(1.0, 1e8), 140.0 * KIP)?;
+    o.finish()?;
+    let mix = TrafficMix { classes };
+    let mut out = Output::new("exceedance", sys);
+    out.reading("each class is a normal body (σ an input; cov × mean by default, the report gives none) holding 1 − R of the wheels plus the exponential flat-wheel population of Eq 12 holding R");
+    out.reading("Eq 11 read as E = exp(−F_dyn/F̄_dyn)");
+    let mut pairs = Vec::with_capacity(levels.len());
+    for &e in &levels {
+        pairs.push((e, mix.load_at(e).map_err(|err| err.within("inputs"))?));
+    }
+    out.tables.push(table33_out(
+        "table3_3",
+        "Frequency of exceedance and time between exceedances (Table 3-3 layout)",
+        &pairs,
+        &mgt,
+        apm,
+    ));
+    out.tables.push(per_year_table(
+        "Expected loads per year above each limit (Section 5.2: 75-85 kip starts rail-seat cracks in concrete ties)",
+        &limits,
+        &mgt,
+        apm,
+        |f| mix.exceedance(f),
+    ));
+    out.tables.push(Table {
+        key: "classes".into(),
+        title: "Vehicle classes (Table 3-1 with σ)".into(),
+        columns: vec![
+            Column::new("name", "Vehicle type", Q::Dimensionless),
+            Column::new("share_pct", "% axles", Q::Dimensionless),
+            Column::new("mean", "Mean load F̄v", Q::Force),
+            Column::new("sigma", "σ", Q::Force),
+            Column::new("mean_dyn", "F̄dyn", Q::Force),
+            Column::new("r", "R", Q::Dimensionless),
+        ],
+        rows: mix
+            .classes
+            .iter()
+            .map(|c| {
+                vec![
+                    Cell::Text(c.name.clone()),
+                    Cell::Num(100.0 * c.share),
+                    Cell::Num(c.mean_n),
+                    Cell::Num(c.sigma_n),
+                    Cell::Num(c.mean_dyn_n),
+                    Cell::Num(c.r),
+                ]
+            })
+            .collect(),
+    });
+    let n = 280;
+    let xs: Vec<f64> = (0..=n).map(|i| f_max * i as f64 / n as f64).collect();
+    let mut ys = vec![(
+        Column::new("all", "All traffic", Q::Dimensionless),
+        xs.iter().map(|&f| mix.exceedance(f)).collect::<Vec<_>>(),
+    )];
+    for (i, c) in mix.classes.iter().enumerate() {
+        ys.push((
+            Column::new(&format!("class{}", i + 1), &c.name, Q::Dimensionless),
+            xs.iter().map(|&f| c.exceedance(f)).collect(),
+        ));
+    }
+    out.series.push(Series {
+        key: "exceedance".into(),
+        title: "Fraction of axles exceeding a wheel load (Eqs 11-12)".into(),
+        x: Column::new("load", "Vertical wheel/rail load", Q::Force),
+        x_data: xs,
+        y: ys,
+        log_y: true,
+    });
+    Ok(out)
+}
+
+/// Reads a (level, load) table: `[[level, load], ...]` or `[{"level":..,"load":..}]`.
+fn read_pairs(o: &mut Obj<'_>) -> Result<Vec<(f64, f64)>> {
+    let path = o.path_of("table");
+    let Some(arr) = o.array_opt("table")? else {
+        return Ok(TABLE3_3_LOADS.iter().map(|&(e, f)| (e, f * KIP)).collect());
+    };
+    if arr.len() < 2 || arr.len() > 1000 {
+        return Err(Error::invalid(&path, format!("expected 2 to 1000 rows, found {}", arr.len())));
+    }
+    let mut pairs = Vec::with_capacity(arr.len());
+    for (i, row) in arr.iter().enumerate() {
+        let p = format!("{path}[{i}]");
+        let (lv, ld) = match row {
+            serde_json::Value::Array(a) if a.len() == 2 => (&a[0], &a[1]),
+            serde_json::Value::Object(m) => match (m.get("level"), m.get("load")) {
+                (Some(a), Some(b)) if m.len() == 2 => (a, b),
+                _ => return Err(Error::invalid(&p, "expected {\"level\": ..., \"load\": ...}")),
+            },
+            _ => return Err(Error::invalid(&p, "expected [level, load]")),
+        };
+        let e = LEVEL.check(&format!("{p}.level"), quantity_value(lv, Q::Dimensionless, &format!("{p}.level"))?, Q::Dimensionless)?;
+        let f = FORCE.check(&format!("{p}.load"), quantity_value(ld, Q::Force, &format!("{p}.load"))?, Q::Force)?;
+        pairs.push((e, f));
+    }
+    for (i, w) in pairs.windows(2).enumerate() {
+        if !(w[1].0 < w[0].0 && w[1].1 > w[0].1) {
+            return Err(Error::invalid(
+                format!("{path}[{}]", i + 1),
+                "rows must have strictly decreasing levels and strictly increasing loads",
+            ));
+        }
+    }
+    Ok(pairs)
+}
+
+pub(super) fn exceedance_table(mut o: Obj<'_>, sys: System) -> Result<Output> {
+    let pairs = read_pairs(&mut o)?;
+    let (mgt, apm, limits) = common(&mut o)?;
+    o.finish()?;
+    let mut out = Output::new("exceedance_table", sys);
+    out.tables.push(table33_out(
+        "table3_3",
+        "Frequency of exceedance and time between exceedances (Table 3-3 layout)",
+        &pairs,
+        &mgt,
+        apm,
+    ));
+    let by_load: Vec<(f64, f64)> = pairs.clone();
+    out.tables.push(per_year_table(
+        "Expected loads per year above each limit (log-linear interpolation of the table)",
+        &limits,
+        &mgt,
+        apm,
+        |f| exceedance::table_exceedance(&by_load, f),
+    ));
+    out.reading("days between exceedances = axles between / (MGT × axles per MGT / 365), Table 3-3 footnote");
+    out.series.push(Series {
+        key: "exceedance".into(),
+        title: "Load exceedance table".into(),
+        x: Column::new("load", "Vertical wheel/rail load", Q::Force),
+        x_data: pairs.iter().map(|p| p.1).collect(),
+        y: vec![(Column::new("level", "Fraction of axles exceeding", Q::Dimensionless), pairs.iter().map(|p| p.0).collect())],
+        log_y: true,
+    });
+    Ok(out)
+}

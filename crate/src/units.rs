@@ -1,0 +1,671 @@
+//! Units: the one place where US customary and SI meet. Inside the core every value
+//! is an SI `f64` (N, m, s, kg and their products); this module parses `"65 mph"` or
+//! `"25.8 kip"` once at the boundary and formats results back in either system.
+//!
+//! The report works in in, lb, s with mass in lb·s²/in and g = 386.09 in/s²
+//! (NOTES.md); 1 mph = 17.6 in/s exactly.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+
+/// Newtons in one pound-force (exact by definition of the lbf).
+pub const LBF: f64 = 4.448_221_615_260_5;
+/// Metres in one inch (exact).
+pub const INCH: f64 = 0.0254;
+/// Metres in one foot (exact).
+pub const FOOT: f64 = 0.3048;
+/// m/s in one mph (exact).
+pub const MPH: f64 = 0.447_04;
+/// Standard gravity, m/s² (the report's 386.09 in/s²).
+pub const G: f64 = 9.806_65;
+/// One kip, N.
+pub const KIP: f64 = 1000.0 * LBF;
+/// lb/in in N/m.
+pub const LB_PER_IN: f64 = LBF / INCH;
+/// lb·s/in in N·s/m.
+pub const LB_S_PER_IN: f64 = LBF / INCH;
+/// lb·s²/in in kg.
+pub const LB_S2_PER_IN: f64 = LBF / INCH;
+/// psi in Pa.
+pub const PSI: f64 = LBF / (INCH * INCH);
+
+/// The physical quantity a field holds. Each knows its SI unit, its usual US unit and
+/// the unit strings it accepts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Quantity {
+    Force,
+    Length,
+    Speed,
+    Stiffness,
+    Damping,
+    Mass,
+    RailWeight,
+    Pressure,
+    TrackModulus,
+    Time,
+    Frequency,
+    AngularFrequency,
+    Angle,
+    Energy,
+    Power,
+    Density,
+    MassMoment,
+    RotStiffness,
+    RotDamping,
+    AreaMoment,
+    Area,
+    FlexuralRigidity,
+    Dimensionless,
+}
+
+/// Unit system for display and for unit-less inputs typed on the page.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum System {
+    #[default]
+    Us,
+    Si,
+}
+
+impl System {
+    /// Parses `"us"` / `"si"`.
+    pub fn parse(s: &str, field: &str) -> Result<System> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "us" | "us customary" | "imperial" => Ok(System::Us),
+            "si" | "metric" => Ok(System::Si),
+            _ => Err(Error::invalid(
+                field,
+                format!("unit system '{s}' is not known; use \"us\" or \"si\""),
+            )),
+        }
+    }
+}
+
+// (alias as typed after normalisation, factor to SI). The first entry is the SI unit.
+type Table = &'static [(&'static str, f64)];
+
+const FORCE: Table = &[
+    ("N", 1.0),
+    ("kN", 1e3),
+    ("MN", 1e6),
+    ("lbf", LBF),
+    ("lb", LBF),
+    ("lbs", LBF),
+    ("kip", KIP),
+    ("kips", KIP),
+    ("kgf", G),
+    ("tf", 1000.0 * G),
+];
+const LENGTH: Table = &[
+    ("m", 1.0),
+    ("mm", 1e-3),
+    ("cm", 1e-2),
+    ("um", 1e-6),
+    ("µm", 1e-6),
+    ("km", 1e3),
+    ("in", INCH),
+    ("inch", INCH),
+    ("inches", INCH),
+    ("\"", INCH),
+    ("ft", FOOT),
+    ("'", FOOT),
+    ("yd", 0.9144),
+    ("mi", 1609.344),
+    ("mil", 1e-3 * INCH),
+];
+const SPEED: Table = &[
+    ("m/s", 1.0),
+    ("km/h", 1.0 / 3.6),
+    ("kph", 1.0 / 3.6),
+    ("kmh", 1.0 / 3.6),
+    ("mph", MPH),
+    ("in/s", INCH),
+    ("ips", INCH),
+    ("ft/s", FOOT),
+];
+const STIFFNESS: Table = &[
+    ("N/m", 1.0),
+    ("kN/m", 1e3),
+    ("N/mm", 1e3),
+    ("kN/mm", 1e6),
+    ("MN/m", 1e6),
+    ("GN/m", 1e9),
+    ("lb/in", LB_PER_IN),
+    ("lbf/in", LB_PER_IN),
+    ("kip/in", 1e3 * LB_PER_IN),
+];
+const DAMPING: Table = &[
+    ("N.s/m", 1.0),
+    ("Ns/m", 1.0),
+    ("kN.s/m", 1e3),
+    ("kNs/m", 1e3),
+    ("lb.s/in", LB_S_PER_IN),
+    ("lbs/in", LB_S_PER_IN),
+    ("lbf.s/in", LB_S_PER_IN),
+];
+const MASS: Table = &[
+    ("kg", 1.0),
+    ("t", 1e3),
+    ("tonne", 1e3),
+    ("g", 1e-3),
+    ("lb.s2/in", LB_S2_PER_IN),
+    ("lbf.s2/in", LB_S2_PER_IN),
+    ("lbm", 0.453_592_37),
+    ("slug", LBF / FOOT),
+];
+const RAIL_WEIGHT: Table = &[
+    ("kg/m", 1.0),
+    ("lb/yd", 0.453_592_37 / 0.9144),
+    ("lbs/yd", 0.453_592_37 / 0.9144),
+];
+const PRESSURE: Table = &[
+    ("Pa", 1.0),
+    ("kPa", 1e3),
+    ("MPa", 1e6),
+    ("GPa", 1e9),
+    ("N/m2", 1.0),
+    ("N/mm2", 1e6),
+    ("psi", PSI),
+    ("ksi", 1e3 * PSI),
+    ("Msi", 1e6 * PSI),
+    ("lb/in2", PSI),
+];
+// Track modulus: force per unit deflection per unit length of rail, dimensionally a pressure.
+const TRACK_MODULUS: Table = &[
+    ("N/m2", 1.0),
+    ("MN/m2", 1e6),
+    ("N/m/m", 1.0),
+    ("MN/m/m", 1e6),
+    ("MPa", 1e6),
+    ("lb/in/in", PSI),
+    ("lb/in2", PSI),
+    ("psi", PSI),
+];
+const TIME: Table = &[
+    ("s", 1.0),
+    ("ms", 1e-3),
+    ("us", 1e-6),
+    ("µs", 1e-6),
+    ("min", 60.0),
+    ("h", 3600.0),
+    ("day", 86400.0),
+    ("days", 86400.0),
+];
+const FREQUENCY: Table = &[("Hz", 1.0), ("kHz", 1e3)];
+const ANGULAR_FREQUENCY: Table = &[
+    ("rad/s", 1.0),
+    ("Hz", std::f64::consts::TAU),
+    ("rpm", std::f64::consts::TAU / 60.0),
+];
+const ANGLE: Table = &[
+    ("rad", 1.0),
+    ("mrad", 1e-3),
+    ("deg", std::f64::consts::PI / 180.0),
+    ("°", std::f64::consts::PI / 180.0),
+];
+const ENERGY: Table = &[
+    ("J", 1.0),
+    ("kJ", 1e3),
+    ("N.m", 1.0),
+    ("ft.lb", FOOT * LBF),
+    ("ft.lbf", FOOT * LBF),
+    ("in.lb", INCH * LBF),
+    ("in.lbf", INCH * LBF),
+];
+const POWER: Table = &[
+    ("W", 1.0),
+    ("kW", 1e3),
+    ("MW", 1e6),
+    ("hp", 745.699_871_582_270_2),
+    ("ft.lb/s", FOOT * LBF),
+];
+const DENSITY: Table = &[
+    ("kg/m3", 1.0),
+    ("g/cm3", 1e3),
+    ("t/m3", 1e3),
+    ("lb/in3", 0.453_592_37 / (INCH * INCH * INCH)),
+    ("lbm/in3", 0.453_592_37 / (INCH * INCH * INCH)),
+];
+const MASS_MOMENT: Table = &[
+    ("kg.m2", 1.0),
+    ("lb.in.s2", LBF * INCH),
+    ("lbf.in.s2", LBF * INCH),
+];
+const ROT_STIFFNESS: Table = &[
+    ("N.m/rad", 1.0),
+    ("kN.m/rad", 1e3),
+    ("MN.m/rad", 1e6),
+    ("lb.in/rad", LBF * INCH),
+];
+const ROT_DAMPING: Table = &[
+    ("N.m.s/rad", 1.0),
+    ("kN.m.s/rad", 1e3),
+    ("lb.in.s/rad", LBF * INCH),
+];
+const AREA_MOMENT: Table = &[
+    ("m4", 1.0),
+    ("cm4", 1e-8),
+    ("mm4", 1e-12),
+    ("in4", INCH * INCH * INCH * INCH),
+];
+const AREA: Table = &[
+    ("m2", 1.0),
+    ("cm2", 1e-4),
+    ("mm2", 1e-6),
+    ("in2", INCH * INCH),
+];
+const FLEXURAL_RIGIDITY: Table = &[
+    ("N.m2", 1.0),
+    ("kN.m2", 1e3),
+    ("MN.m2", 1e6),
+    ("lb.in2", LBF * INCH * INCH),
+];
+const DIMENSIONLESS: Table = &[("", 1.0), ("%", 0.01), ("-", 1.0)];
+
+impl Quantity {
+    /// Every quantity, for documentation and tests.
+    pub const ALL: [Quantity; 23] = [
+        Quantity::Force,
+        Quantity::Length,
+        Quantity::Speed,
+        Quantity::Stiffness,
+        Quantity::Damping,
+        Quantity::Mass,
+        Quantity::RailWeight,
+        Quantity::Pressure,
+        Quantity::TrackModulus,
+        Quantity::Time,
+        Quantity::Frequency,
+        Quantity::AngularFrequency,
+        Quantity::Angle,
+        Quantity::Energy,
+        Quantity::Power,
+        Quantity::Density,
+        Quantity::MassMoment,
+        Quantity::RotStiffness,
+        Quantity::RotDamping,
+        Quantity::AreaMoment,
+        Quantity::Area,
+        Quantity::FlexuralRigidity,
+        Quantity::Dimensionless,
+    ];
+
+    fn table(self) -> Table {
+        match self {
+            Quantity::Force => FORCE,
+            Quantity::Length => LENGTH,
+            Quantity::Speed => SPEED,
+            Quantity::Stiffness => STIFFNESS,
+            Quantity::Damping => DAMPING,
+            Quantity::Mass => MASS,
+            Quantity::RailWeight => RAIL_WEIGHT,
+            Quantity::Pressure => PRESSURE,
+            Quantity::TrackModulus => TRACK_MODULUS,
+            Quantity::Time => TIME,
+            Quantity::Frequency => FREQUENCY,
+            Quantity::AngularFrequency => ANGULAR_FREQUENCY,
+            Quantity::Angle => ANGLE,
+            Quantity::Energy => ENERGY,
+            Quantity::Power => POWER,
+            Quantity::Density => DENSITY,
+            Quantity::MassMoment => MASS_MOMENT,
+            Quantity::RotStiffness => ROT_STIFFNESS,
+            Quantity::RotDamping => ROT_DAMPING,
+            Quantity::AreaMoment => AREA_MOMENT,
+            Quantity::Area => AREA,
+            Quantity::FlexuralRigidity => FLEXURAL_RIGIDITY,
+            Quantity::Dimensionless => DIMENSIONLESS,
+        }
+    }
+
+    /// Human name, used in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Force => "force",
+            Quantity::Length => "length",
+            Quantity::Speed => "speed",
+            Quantity::Stiffness => "stiffness",
+            Quantity::Damping => "damping",
+            Quantity::Mass => "mass",
+            Quantity::RailWeight => "rail weight (mass per length)",
+            Quantity::Pressure => "pressure/modulus",
+            Quantity::TrackModulus => "track modulus",
+            Quantity::Time => "time",
+            Quantity::Frequency => "frequency",
+            Quantity::AngularFrequency => "angular frequency",
+            Quantity::Angle => "angle",
+            Quantity::Energy => "energy",
+            Quantity::Power => "power",
+            Quantity::Density => "density",
+            Quantity::MassMoment => "mass moment of inertia",
+            Quantity::RotStiffness => "rotational stiffness",
+            Quantity::RotDamping => "rotational damping",
+            Quantity::AreaMoment => "second moment of area",
+            Quantity::Area => "area",
+            Quantity::FlexuralRigidity => "flexural rigidity",
+            Quantity::Dimensionless => "dimensionless",
+        }
+    }
+
+    /// The SI unit every core value of this quantity is in.
+    pub fn si_unit(self) -> &'static str {
+        pretty(self.table()[0].0)
+    }
+
+    /// The unit a display in `system` uses (the report's own for US).
+    pub fn display_unit(self, system: System) -> &'static str {
+        match system {
+            System::Us => self.us_unit(),
+            System::Si => match self {
+                Quantity::Force => "kN",
+                Quantity::Length => "mm",
+                Quantity::Speed => "km/h",
+                Quantity::Stiffness => "MN/m",
+                Quantity::Damping => "kN·s/m",
+                Quantity::Time => "ms",
+                Quantity::TrackModulus => "MN/m²",
+                Quantity::Pressure => "MPa",
+                Quantity::Power => "kW",
+                Quantity::RotStiffness => "kN·m/rad",
+                _ => self.si_unit(),
+            },
+        }
+    }
+
+    /// The usual US customary unit (the report's).
+    pub fn us_unit(self) -> &'static str {
+        match self {
+            Quantity::Force => "kip",
+            Quantity::Length => "in",
+            Quantity::Speed => "mph",
+            Quantity::Stiffness => "lb/in",
+            Quantity::Damping => "lb·s/in",
+            Quantity::Mass => "lb·s²/in",
+            Quantity::RailWeight => "lb/yd",
+            Quantity::Pressure => "psi",
+            Quantity::TrackModulus => "lb/in/in",
+            Quantity::Time => "ms",
+            Quantity::Frequency => "Hz",
+            Quantity::AngularFrequency => "rad/s",
+            Quantity::Angle => "rad",
+            Quantity::Energy => "ft·lb",
+            Quantity::Power => "hp",
+            Quantity::Density => "lb/in³",
+            Quantity::MassMoment => "lb·in·s²",
+            Quantity::RotStiffness => "lb·in/rad",
+            Quantity::RotDamping => "lb·in·s/rad",
+            Quantity::AreaMoment => "in⁴",
+            Quantity::Area => "in²",
+            Quantity::FlexuralRigidity => "lb·in²",
+            Quantity::Dimensionless => "",
+        }
+    }
+
+    /// SI value of one [`Quantity::us_unit`].
+    pub fn us_factor(self) -> f64 {
+        self.factor_of(self.us_unit()).unwrap_or(1.0)
+    }
+
+    /// SI value of one unit of `system`'s display unit.
+    pub fn display_factor(self, system: System) -> f64 {
+        self.factor_of(self.display_unit(system)).unwrap_or(1.0)
+    }
+
+    /// The accepted unit strings, for messages.
+    pub fn unit_list(self) -> String {
+        let mut v: Vec<&str> = Vec::new();
+        for (a, _) in self.table() {
+            let p = pretty(a);
+            if !v.contains(&p) && !a.is_empty() {
+                v.push(p);
+            }
+        }
+        if v.is_empty() {
+            "a plain number".into()
+        } else {
+            v.join(", ")
+        }
+    }
+
+    /// SI factor of a unit string for this quantity, or `None` if it is not one.
+    pub fn factor_of(self, unit: &str) -> Option<f64> {
+        let n = normalise(unit);
+        self.table()
+            .iter()
+            .find(|(a, _)| normalise(a) == n)
+            .map(|(_, f)| *f)
+    }
+
+    /// Which quantity a unit string belongs to, if any (for "expected X, got a Y unit").
+    pub fn of_unit(unit: &str) -> Option<Quantity> {
+        Quantity::ALL
+            .into_iter()
+            .find(|q| *q != Quantity::Dimensionless && q.factor_of(unit).is_some())
+    }
+}
+
+/// Parses `"65 mph"`, `"25.8kip"`, `"1.2e-3 m"` or a bare number (SI) for `field`.
+pub fn parse_quantity(text: &str, quantity: Quantity, field: &str) -> Result<f64> {
+    let s = text.trim();
+    let split = number_prefix_len(s);
+    if split == 0 {
+        return Err(Error::invalid(
+            field,
+            format!(
+                "'{}' does not start with a number; write e.g. \"{}\" ({})",
+                clip(s),
+                example(quantity),
+                quantity.name()
+            ),
+        ));
+    }
+    let (num, unit) = s.split_at(split);
+    let value: f64 = num.trim().parse().map_err(|_| {
+        Error::invalid(field, format!("'{}' is not a number", clip(num.trim())))
+    })?;
+    let unit = unit.trim();
+    if !value.is_finite() {
+        return Err(Error::NotFinite {
+            field: field.into(),
+            quantity,
+        });
+    }
+    // a bare number in a string is SI, like a bare JSON number
+    let factor = if unit.is_empty() { Some(1.0) } else { quantity.factor_of(unit) };
+    match factor {
+        Some(f) => Ok(value * f),
+        None => {
+            let hint = match Quantity::of_unit(unit) {
+                Some(other) => format!(" ('{}' is a {} unit)", clip(unit), other.name()),
+                None => String::new(),
+            };
+            Err(Error::Invalid {
+                field: field.into(),
+                message: format!(
+                    "unit '{}' is not a {} unit{hint}; use one of: {}",
+                    clip(unit),
+                    quantity.name(),
+                    quantity.unit_list()
+                ),
+            })
+        }
+    }
+}
+
+/// Formats an SI value in `system`'s display unit with four significant figures.
+pub fn format_quantity(si: f64, quantity: Quantity, system: System) -> String {
+    let f = quantity.display_factor(system);
+    let u = quantity.display_unit(system);
+    let v = crate::error::g(si / f);
+    if u.is_empty() {
+        v
+    } else {
+        format!("{v} {u}")
+    }
+}
+
+/// The value of `si` in `system`'s display unit.
+pub fn to_display(si: f64, quantity: Quantity, system: System) -> f64 {
+    si / quantity.display_factor(system)
+}
+
+fn example(q: Quantity) -> String {
+    format!("12 {}", q.us_unit())
+}
+
+fn clip(s: &str) -> String {
+    let mut out: String = s.chars().take(24).collect();
+    if s.chars().count() > 24 {
+        out.push('…');
+    }
+    out
+}
+
+/// Length of the leading float literal (sign, digits, point, exponent).
+fn number_prefix_len(s: &str) -> usize {
+    let b = s.as_bytes();
+    let mut i = 0;
+    if i < b.len() && (b[i] == b'+' || b[i] == b'-') {
+        i += 1;
+    }
+    let start_digits = i;
+    while i < b.len() && (b[i].is_ascii_digit() || b[i] == b'.') {
+        i += 1;
+    }
+    if i == start_digits {
+        return 0;
+    }
+    // exponent only when followed by a digit (so "3 e" or "2 ft" stay units)
+    if i < b.len() && (b[i] == b'e' || b[i] == b'E') {
+        let mut j = i + 1;
+        if j < b.len() && (b[j] == b'+' || b[j] == b'-') {
+            j += 1;
+        }
+        if j < b.len() && b[j].is_ascii_digit() {
+            while j < b.len() && b[j].is_ascii_digit() {
+                j += 1;
+            }
+            i = j;
+        }
+    }
+    i
+}
+
+/// Canonical spelling for matching: no spaces; `·`, `*`, `-` and `×` between
+/// factors become `.`; `²`, `^2` become `2`; `sec` becomes `s`; case kept (mm vs Mm).
+fn normalise(u: &str) -> String {
+    let mut s: String = u.chars().filter(|c| !c.is_whitespace()).collect();
+    for (a, b) in [
+        ("·", "."),
+        ("*", "."),
+        ("×", "."),
+        ("⋅", "."),
+        ("²", "2"),
+        ("³", "3"),
+        ("⁴", "4"),
+        ("^", ""),
+        ("sec", "s"),
+        ("μ", "µ"),
+    ] {
+        s = s.replace(a, b);
+    }
+    // a hyphen between letters is a product (lb-s/in), a lone "-" is dimensionless
+    if s.len() > 1 {
+        s = s.replace('-', ".");
+    }
+    // "lbf" and "lb" are the same force; "kips"→"kip" handled by the tables
+    s
+}
+
+/// Display spelling of a table alias.
+fn pretty(a: &'static str) -> &'static str {
+    match a {
+        "N.s/m" => "N·s/m",
+        "kN.s/m" => "kN·s/m",
+        "lb.s/in" => "lb·s/in",
+        "lb.s2/in" => "lb·s²/in",
+        "N.m" => "N·m",
+        "ft.lb" => "ft·lb",
+        "in.lb" => "in·lb",
+        "kg.m2" => "kg·m²",
+        "lb.in.s2" => "lb·in·s²",
+        "N.m/rad" => "N·m/rad",
+        "lb.in/rad" => "lb·in/rad",
+        "N.m.s/rad" => "N·m·s/rad",
+        "lb.in.s/rad" => "lb·in·s/rad",
+        "N.m2" => "N·m²",
+        "lb.in2" => "lb·in²",
+        "kg/m3" => "kg/m³",
+        "m4" => "m⁴",
+        "m2" => "m²",
+        "N/m2" => "N/m²",
+        other => other,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_report_units() {
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+        assert!(close(
+            parse_quantity("65 mph", Quantity::Speed, "v").unwrap(),
+            65.0 * MPH
+        ));
+        assert!(close(
+            parse_quantity("25.8 kip", Quantity::Force, "f").unwrap(),
+            25_800.0 * LBF
+        ));
+        assert!(close(
+            parse_quantity("4.767 lb-sec2/in", Quantity::Mass, "m").unwrap(),
+            4.767 * LB_S2_PER_IN
+        ));
+        assert!(close(
+            parse_quantity("343 lb·s/in", Quantity::Damping, "c").unwrap(),
+            343.0 * LB_S_PER_IN
+        ));
+        assert!(close(
+            parse_quantity("10400 lb/in/in", Quantity::TrackModulus, "k").unwrap(),
+            10_400.0 * PSI
+        ));
+        assert!(close(
+            parse_quantity("1e-3 m", Quantity::Length, "l").unwrap(),
+            1e-3
+        ));
+        assert!(close(parse_quantity("2", Quantity::Length, "l").unwrap(), 2.0));
+    }
+
+    #[test]
+    fn rejects_wrong_quantity_naming_field() {
+        let e = parse_quantity("25 kip", Quantity::Speed, "inputs.speed").unwrap_err();
+        assert_eq!(e.field(), "inputs.speed");
+        let m = e.to_string();
+        assert!(m.contains("force unit") && m.contains("mph"), "{m}");
+        let e = parse_quantity("fast", Quantity::Speed, "v").unwrap_err();
+        assert!(e.to_string().contains("number"));
+        assert!(parse_quantity("NaN mph", Quantity::Speed, "v").is_err());
+        assert!(parse_quantity("inf mph", Quantity::Speed, "v").is_err());
+    }
+
+    #[test]
+    fn every_display_unit_is_parseable() {
+        for q in Quantity::ALL {
+            for s in [System::Us, System::Si] {
+                let u = q.display_unit(s);
+                assert!(q.factor_of(u).is_some(), "{q:?} {u}");
+                let x = 1234.5;
+                let round = parse_quantity(
+                    &format!("{} {}", to_display(x, q, s), u),
+                    q,
+                    "f",
+                )
+                .unwrap();
+                assert!((round - x).abs() < 1e-9 * x, "{q:?} {s:?}");
+            }
+        }
+    }
+}

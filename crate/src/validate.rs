@@ -1,0 +1,1 @@
+//! The validation table: every report figure the project reproduces.

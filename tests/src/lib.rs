@@ -1,0 +1,1 @@
+//! Reference tests of the railimpact core against the report.
