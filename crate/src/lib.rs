@@ -6,13 +6,19 @@
 //! `scenario` (the JSON boundary) → adapters (`bin/railimpact`, `wasm`).
 //! Inside, every value is SI `f64`; `units` converts at the boundary.
 
+#[cfg(not(target_arch = "wasm32"))]
+pub mod bench;
 pub mod error;
 pub mod exceedance;
 pub mod formulas;
 pub mod input;
+pub mod model;
 pub mod output;
 pub mod presets;
 pub mod scenario;
+pub mod sim;
+pub mod solver;
+pub mod sweep;
 pub mod units;
 pub mod validate;
 

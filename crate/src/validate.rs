@@ -1,1 +1,217 @@
-//! The validation table: every report figure the project reproduces.
+//! The validation table: every figure of the report this project reproduces, with the
+//! computed value, the ratio, the tolerance and whether it passes. A figure that no
+//! consistent reading reproduces stays in the table with `pass: false`, `expected_miss:
+//! true` and the reason; every other row must pass (`railimpact validate` exits non-zero
+//! otherwise).
+
+use serde::Serialize;
+
+use crate::exceedance;
+use crate::formulas::{jenkins, waves};
+use crate::presets::{self, TABLE3_3_DAYS, TABLE42_PRINTED_DERIVED};
+use crate::units::{INCH, LBF, LB_PER_IN};
+
+/// One validation row.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Row {
+    pub id: String,
+    pub quantity: String,
+    pub report_value: f64,
+    pub computed_value: f64,
+    pub unit: String,
+    pub ratio: f64,
+    /// Relative tolerance: passes when |ratio − 1| ≤ tolerance.
+    pub tolerance: f64,
+    pub pass: bool,
+    /// The reading of the report used, and for a known miss, why.
+    pub reading: String,
+    /// True for a figure no consistent reading reproduces (does not fail the command).
+    pub expected_miss: bool,
+}
+
+impl Row {
+    /// A row comparing `computed` with `report` (same unit) within `tolerance`.
+    pub fn new(id: &str, quantity: &str, report: f64, computed: f64, unit: &str, tolerance: f64, reading: &str) -> Self {
+        let ratio = computed / report;
+        Row {
+            id: id.into(),
+            quantity: quantity.into(),
+            report_value: report,
+            computed_value: computed,
+            unit: unit.into(),
+            ratio,
+            tolerance,
+            pass: ratio.is_finite() && (ratio - 1.0).abs() <= tolerance,
+            reading: reading.into(),
+            expected_miss: false,
+        }
+    }
+
+    /// Marks a row as a known miss with its reason.
+    pub fn known_miss(mut self, why: &str) -> Self {
+        self.expected_miss = !self.pass;
+        self.reading = format!("{} — {}", self.reading, why);
+        self
+    }
+
+    /// A row computed by a calculation that failed: it fails, with the error as reading.
+    pub fn failed(id: &str, quantity: &str, report: f64, unit: &str, tolerance: f64, err: &crate::Error) -> Self {
+        Row {
+            id: id.into(),
+            quantity: quantity.into(),
+            report_value: report,
+            computed_value: f64::NAN,
+            unit: unit.into(),
+            ratio: f64::NAN,
+            tolerance,
+            pass: false,
+            reading: format!("calculation failed: {err}"),
+            expected_miss: false,
+        }
+    }
+}
+
+/// True when every row passes or is a known miss.
+pub fn all_pass(rows: &[Row]) -> bool {
+    rows.iter().all(|r| r.pass || r.expected_miss)
+}
+
+/// The closed-form rows (fast): Jenkins, Table 3-3, Table 4-2 derived, Eqs 13-15.
+pub fn closed_form_rows() -> Vec<Row> {
+    let mut rows = Vec::new();
+    jenkins_rows(&mut rows);
+    table33_rows(&mut rows);
+    table42_rows(&mut rows);
+    wave_rows(&mut rows);
+    rows
+}
+
+/// Every row.
+pub fn rows() -> Vec<Row> {
+    closed_form_rows()
+}
+
+/// The nominal joint of Section 4.2 as the Jenkins inputs (see docs/MODEL.md).
+pub fn nominal_joint_inputs() -> crate::Result<jenkins::JointInputs> {
+    let doc = serde_json::json!({});
+    let mut o = crate::input::Obj::new(&doc, "inputs")?;
+    crate::scenario::jenkins_inputs(&mut o).map(|(i, _)| i)
+}
+
+fn jenkins_rows(rows: &mut Vec<Row>) {
+    let inp = match nominal_joint_inputs() {
+        Ok(i) => i,
+        Err(e) => {
+            rows.push(Row::failed("jenkins_nominal_p1", "Jenkins P1", 58.0, "kip", 0.05, &e));
+            rows.push(Row::failed("jenkins_nominal_p2", "Jenkins P2", 38.0, "kip", 0.05, &e));
+            return;
+        }
+    };
+    let reading = "nominal joint = Joint No. 50's long dip (0.4 in over 5/β_T = 240 in, 2α = 2πh/S), Table 4-2 joint column, K_t = C2·P^½ with Eq 6's C2 = 2760, C_t = CT";
+    let kip = 1000.0 * LBF;
+    match jenkins::p1(&inp) {
+        Ok(p) => rows.push(
+            Row::new("jenkins_nominal_p1", "Jenkins P1, nominal dipped joint (Eq 1)", 58.0, p.force_n / kip, "kip", 0.05, reading)
+                .known_miss("no consistent reading reproduces 58 kip: with M_e = rail mass Eq 1 gives ~48 kip, with rail + tie/ballast ~77 kip (NOTES.md)"),
+        ),
+        Err(e) => rows.push(Row::failed("jenkins_nominal_p1", "Jenkins P1", 58.0, "kip", 0.05, &e)),
+    }
+    match jenkins::p2(&inp) {
+        Ok(p) => rows.push(Row::new("jenkins_nominal_p2", "Jenkins P2, nominal dipped joint (Eq 5)", 38.0, p.force_n / kip, "kip", 0.05, reading)),
+        Err(e) => rows.push(Row::failed("jenkins_nominal_p2", "Jenkins P2", 38.0, "kip", 0.05, &e)),
+    }
+}
+
+/// `1e-4` style label of a percentage level.
+pub fn level_label(level_fraction: f64) -> String {
+    let pct = level_fraction * 100.0;
+    match pct {
+        p if (p - 0.1).abs() < 1e-12 => "0.1".into(),
+        p if (p - 0.01).abs() < 1e-12 => "0.01".into(),
+        p => format!("{:e}", p),
+    }
+}
+
+fn table33_rows(rows: &mut Vec<Row>) {
+    for (level, days) in TABLE3_3_DAYS {
+        for (k, mgt) in presets::TABLE3_3_MGT.iter().enumerate() {
+            let d = exceedance::days_between(level, *mgt, exceedance::AXLES_PER_MGT);
+            let printed = days[k];
+            // the report prints two significant figures: pass when the value rounds to it
+            let rounded = round_sig(d, 2);
+            let mut r = Row::new(
+                &format!("table3_3_days_{}_{}mgt", level_label(level), mgt),
+                &format!("Days between exceedances, {} % level, {} MGT (Table 3-3)", level_label(level), mgt),
+                printed,
+                d,
+                "days",
+                0.0,
+                "days = axles between / (MGT × 54,130 / 365); pass when rounded to 2 significant figures it equals the print",
+            );
+            r.pass = (rounded - printed).abs() <= 1e-9 * printed;
+            r.tolerance = 0.5 * 10f64.powf(printed.log10().floor() - 1.0) / printed;
+            rows.push(r);
+        }
+    }
+}
+
+/// Rounds to `sig` significant figures.
+pub fn round_sig(x: f64, sig: i32) -> f64 {
+    if x == 0.0 {
+        return 0.0;
+    }
+    let p = 10f64.powi(sig - 1 - x.abs().log10().floor() as i32);
+    (x * p).round() / p
+}
+
+fn table42_rows(rows: &mut Vec<Row>) {
+    let cols = [("joint", presets::table4_2_joint()), ("flat", presets::table4_2_flat())];
+    let reading = "K_H = KEH/FST^(1/3), K_r = KRR/FST^(1/2) (asterisked rows are tangents at the static load); DELZH = 1.5·FST^(2/3)/K_H, DELZR = 2·FST^½/K_r, DELZT = FST/KTT, KTR = (1/KRR + 1/KTT)^-1";
+    for ((name, t), printed) in cols.iter().zip(TABLE42_PRINTED_DERIVED) {
+        let d = t.derived();
+        let items = [
+            ("delzr", "DELZR rail deflection", printed.0, d.delzr / INCH, "in"),
+            ("delzt", "DELZT tie/ballast deflection", printed.1, d.delzt / INCH, "in"),
+            ("delzh", "DELZH wheel/rail contact approach", printed.2, d.delzh / INCH, "in"),
+            ("ktr", "KTR track overall stiffness", printed.3, d.ktr / LB_PER_IN, "lb/in"),
+        ];
+        for (id, q, rep, comp, unit) in items {
+            rows.push(Row::new(&format!("table4_2_{name}_{id}"), &format!("{q}, {name} column (Table 4-2)"), rep, comp, unit, 0.001, reading));
+        }
+    }
+}
+
+fn wave_rows(rows: &mut Vec<Row>) {
+    let psi = crate::units::PSI;
+    let e = 30e6 * psi;
+    let rho = 0.281 * LBF / INCH.powi(3) / (386.0 * INCH);
+    let in_s = INCH;
+    rows.push(Row::new(
+        "eq13_bar_wave_speed",
+        "Bar wave speed √(E/ρ), E = 30e6 psi, 0.281 lb/in³ (Eq 13)",
+        202_000.0,
+        waves::bar_speed(e, rho) / in_s,
+        "in/s",
+        0.015,
+        "the printed inputs give ~203,000 in/s, not the printed 202,000 (NOTES.md)",
+    ));
+    rows.push(Row::new(
+        "eq14_head_bending_wave_speed",
+        "Rail-head bending wave speed, h = 1.5 in, ω = 10,470 rad/s (Eq 14)",
+        30_300.0,
+        waves::head_bending_speed(10_470.0, e, 1.5 * INCH, rho) / in_s,
+        "in/s",
+        0.01,
+        "head thickness ≈ 1.5 in (NOTES.md)",
+    ));
+    let a = 12.8 * INCH * INCH;
+    rows.push(Row::new(
+        "eq15_rail_bending_wave_speed",
+        "Whole-rail bending wave speed, I/A = 6.2 in², ω = 10,470 rad/s (Eq 15)",
+        72_700.0,
+        waves::rail_bending_speed(10_470.0, e, 6.2 * a * INCH * INCH, a, rho) / in_s,
+        "in/s",
+        0.01,
+        "I/A ≈ 6.2 in² for 131 lb/yd worn rail (NOTES.md)",
+    ));
+}

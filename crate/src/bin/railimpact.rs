@@ -1,1 +1,198 @@
-fn main() {}
+//! The `railimpact` command line: run a scenario, print the validation table, run the
+//! benchmark. A thin adapter over the core; bad input exits 2 with a message naming
+//! the field, its unit and the allowed range.
+
+use std::io::Read;
+use std::process::ExitCode;
+
+use railimpact::scenario;
+use railimpact::validate;
+
+const USAGE: &str = "\
+railimpact — wheel/rail vertical impact loads (Battelle/FRA report models)
+
+USAGE:
+    railimpact run FILE|- [--format json|table|csv] [--units us|si]
+    railimpact validate [--json]
+    railimpact bench [--json] [--quick]
+    railimpact kinds
+
+Scenario format: docs/SCENARIO.md. Examples: examples/*.json.
+Exit codes: 0 ok, 1 validation or benchmark failure, 2 bad input or usage.";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        Some("run") => cmd_run(&args[1..]),
+        Some("validate") => cmd_validate(&args[1..]),
+        Some("bench") => cmd_bench(&args[1..]),
+        Some("kinds") => {
+            for (k, d) in scenario::KINDS {
+                println!("{k:20} {d}");
+            }
+            ExitCode::SUCCESS
+        }
+        Some("-h") | Some("--help") | Some("help") => {
+            println!("{USAGE}");
+            ExitCode::SUCCESS
+        }
+        _ => usage_error("expected a command"),
+    }
+}
+
+fn usage_error(msg: &str) -> ExitCode {
+    eprintln!("railimpact: {msg}\n\n{USAGE}");
+    ExitCode::from(2)
+}
+
+fn cmd_run(args: &[String]) -> ExitCode {
+    let mut file = None;
+    let mut format = "json".to_string();
+    let mut units: Option<String> = None;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--format" => match it.next() {
+                Some(f) if ["json", "table", "csv"].contains(&f.as_str()) => format = f.clone(),
+                _ => return usage_error("--format takes json, table or csv"),
+            },
+            "--units" => match it.next() {
+                Some(u) if ["us", "si"].contains(&u.as_str()) => units = Some(u.clone()),
+                _ => return usage_error("--units takes us or si"),
+            },
+            f if file.is_none() => file = Some(f.to_string()),
+            other => return usage_error(&format!("unexpected argument '{other}'")),
+        }
+    }
+    let Some(file) = file else {
+        return usage_error("run needs a scenario file or - for standard input");
+    };
+    let text = if file == "-" {
+        let mut s = String::new();
+        if let Err(e) = std::io::stdin().take(scenario::MAX_BYTES as u64 + 1).read_to_string(&mut s) {
+            eprintln!("railimpact: cannot read standard input: {e}");
+            return ExitCode::from(2);
+        }
+        s
+    } else {
+        match std::fs::read_to_string(&file) {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("railimpact: cannot read {file}: {e}");
+                return ExitCode::from(2);
+            }
+        }
+    };
+    let mut doc = match scenario::parse_text(&text) {
+        Ok(d) => d,
+        Err(e) => return input_error(&e),
+    };
+    if let (Some(u), Some(m)) = (units, doc.as_object_mut()) {
+        m.insert("units".into(), serde_json::Value::String(u));
+    }
+    let mut last = 0.0;
+    let mut progress = |f: f64| {
+        if f - last >= 0.1 && std::env::var_os("RAILIMPACT_PROGRESS").is_some() {
+            eprintln!("progress {:.0} %", 100.0 * f);
+            last = f;
+        }
+        true
+    };
+    match scenario::run_with_progress(&doc, &mut progress) {
+        Ok(out) => {
+            match format.as_str() {
+                "table" => print!("{}", out.to_text()),
+                "csv" => print!("{}", out.to_csv()),
+                _ => println!("{}", out.to_json()),
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => input_error(&e),
+    }
+}
+
+fn input_error(e: &railimpact::Error) -> ExitCode {
+    eprintln!("railimpact: error: {e}");
+    ExitCode::from(2)
+}
+
+fn cmd_validate(args: &[String]) -> ExitCode {
+    let json = match args {
+        [] => false,
+        [a] if a == "--json" => true,
+        _ => return usage_error("validate takes only --json"),
+    };
+    let rows = validate::rows();
+    if json {
+        match serde_json::to_string_pretty(&rows) {
+            Ok(s) => println!("{s}"),
+            Err(e) => {
+                eprintln!("railimpact: {e}");
+                return ExitCode::from(1);
+            }
+        }
+    } else {
+        println!(
+            "{:<40} {:>12} {:>12} {:>8} {:>7} {:>6}  {}",
+            "id", "report", "computed", "unit", "ratio", "pass", "reading"
+        );
+        for r in &rows {
+            println!(
+                "{:<40} {:>12} {:>12} {:>8} {:>7.3} {:>6}  {}",
+                r.id,
+                fmt(r.report_value),
+                fmt(r.computed_value),
+                r.unit,
+                r.ratio,
+                if r.pass { "yes" } else if r.expected_miss { "miss*" } else { "NO" },
+                r.reading
+            );
+        }
+        let pass = rows.iter().filter(|r| r.pass).count();
+        let miss = rows.iter().filter(|r| !r.pass && r.expected_miss).count();
+        println!(
+            "\n{pass} of {} rows pass; {miss} known miss(es) (*) that no consistent reading reproduces",
+            rows.len()
+        );
+    }
+    if validate::all_pass(&rows) {
+        ExitCode::SUCCESS
+    } else {
+        eprintln!("railimpact: validation failed");
+        ExitCode::from(1)
+    }
+}
+
+fn fmt(x: f64) -> String {
+    if x.abs() >= 1e5 || (x != 0.0 && x.abs() < 1e-2) {
+        format!("{x:.4e}")
+    } else {
+        format!("{x:.4}")
+    }
+}
+
+fn cmd_bench(args: &[String]) -> ExitCode {
+    let mut json = false;
+    let mut quick = false;
+    for a in args {
+        match a.as_str() {
+            "--json" => json = true,
+            "--quick" => quick = true,
+            other => return usage_error(&format!("bench: unexpected argument '{other}'")),
+        }
+    }
+    match railimpact::bench::run(quick) {
+        Ok(report) => {
+            if json {
+                println!("{}", report.to_json());
+            } else {
+                print!("{}", report.to_text());
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("railimpact: bench failed: {e}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -196,7 +196,6 @@ fn flat_shape(o: &mut Obj<'_>) -> Result<flat::FlatShape> {
 pub fn flat_size(o: &mut Obj<'_>, shape: flat::FlatShape, r: f64) -> Result<(f64, f64)> {
     let max_len = r; // a chord subtending ~58°: far beyond any service flat
     let lpath = o.path_of("length");
-    let dpath = o.path_of("depth");
     match (o.has("length"), o.has("depth")) {
         (true, true) => Err(Error::invalid(&lpath, "give either length or depth, not both")),
         (false, true) => {
@@ -215,7 +214,6 @@ pub fn flat_size(o: &mut Obj<'_>, shape: flat::FlatShape, r: f64) -> Result<(f64
                     quantity: Q::Length,
                 });
             }
-            let _ = &dpath;
             Ok((l, flat::depth(shape, l, r)))
         }
     }

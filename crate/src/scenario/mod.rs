@@ -17,6 +17,7 @@ use crate::input::Obj;
 use crate::output::Output;
 use crate::units::System;
 
+pub use closed_form::{flat_size, jenkins_inputs, joint_geometry_inputs, mass_of_weight};
 pub use dynamic::{parse_impact, ImpactScenario};
 
 /// The format version this build reads and writes.

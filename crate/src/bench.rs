@@ -1,0 +1,1 @@
+//! `railimpact bench`: speed figures printed, never asserted.

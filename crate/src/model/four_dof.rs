@@ -1,0 +1,310 @@
+//! The simplified 4-DOF wheel/rail impact model, Section 4.1, Table 4-1 (as
+//! reconstructed in NOTES.md) with Table 4-2 parameters: car body z_c, wheelset z_a,
+//! rail effective mass z_r, tie/ballast mass z_t; z positive up, measured from static
+//! equilibrium.
+//!
+//! State: `[zc, za, zr, zt, vc, va, vr, vt, E_susp, E_contact, E_pad, E_ballast, W_exc]`
+//! (m, m/s, J). The last five are quadratures of dissipated energy and of the work done
+//! by the excitation (Section 5.1), kept out of the error norm.
+
+use crate::error::{Error, Result};
+use crate::formulas::hertz;
+use crate::model::excitation::{Excitation, Point};
+use crate::presets::{Table42, G_IN_S2};
+use crate::solver::Ode;
+use crate::units::INCH;
+
+/// Number of states.
+pub const N: usize = 13;
+
+/// Model constants, SI, validated at construction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FourDof {
+    /// Car body mass WCAR/g, kg.
+    pub mc: f64,
+    /// Wheelset effective mass MA, kg.
+    pub ma: f64,
+    /// Rail effective mass WRT/g, kg.
+    pub mr: f64,
+    /// Tie/ballast mass WTB/g, kg.
+    pub mt: f64,
+    /// Spring group stiffness KZ, N/m.
+    pub kz: f64,
+    /// Snubbing force FSNUB, N.
+    pub fsnub: f64,
+    /// Regularisation speed of the Coulomb snubber: F = FSNUB·tanh(ṡ/v_eps), m/s.
+    pub v_eps: f64,
+    /// Hertz constant K_H (Table 4-1 row 7), N^(2/3)/m.
+    pub kh: f64,
+    /// Wheel/rail damping CH, N·s/m.
+    pub ch: f64,
+    /// Rail/tie constant K_r (row 11), N^(1/2)/m.
+    pub kr: f64,
+    /// Rail/tie damping CR in compression, N·s/m.
+    pub cr: f64,
+    /// Extension damping over CR (1/5).
+    pub cr_ext: f64,
+    /// Tie/ballast stiffness KTT, N/m.
+    pub kt: f64,
+    /// Tie/ballast damping CT, N·s/m.
+    pub ct: f64,
+    /// Suspension lever R_c (row 6).
+    pub rc: f64,
+    /// Body coupling ρ (row 5): 2 joint, 1 flats.
+    pub rho: f64,
+    /// Static wheel load FST, N.
+    pub fst: f64,
+    /// Static approach ΔZ_H (row 10), m.
+    pub dzh: f64,
+    /// Static rail/tie deflection ΔZ_r (row 14), m.
+    pub dzr: f64,
+    /// Static tie/ballast deflection ΔZ_t (row 17), m.
+    pub dzt: f64,
+}
+
+/// Default snubber regularisation speed, m/s (0.1 in/s, NOTES.md).
+pub const V_EPS_DEFAULT: f64 = 0.1 * INCH;
+
+impl FourDof {
+    /// Builds the model from Table 4-2 rows for a joint (ρ = 2, R_c = (1 + LBA/G)/4)
+    /// or a flat/profile (ρ = 1, R_c = 1/2), Table 4-1 rows 5-6.
+    pub fn new(t: &Table42, joint: bool, v_eps: f64) -> Result<FourDof> {
+        let g = G_IN_S2 * INCH;
+        let kh = t.hertz_constant();
+        let kr = t.rail_tie_constant();
+        let m = FourDof {
+            mc: t.wcar / g,
+            ma: t.ma,
+            mr: t.wrt / g,
+            mt: t.wtb / g,
+            kz: t.kz,
+            fsnub: t.fsnub,
+            v_eps,
+            kh,
+            ch: t.ch,
+            kr,
+            cr: t.cr,
+            cr_ext: t.cr_extension_ratio,
+            kt: t.ktt,
+            ct: t.ct,
+            rc: if joint { (1.0 + t.lba / t.gauge) / 4.0 } else { 0.5 },
+            rho: if joint { 2.0 } else { 1.0 },
+            fst: t.fst,
+            dzh: hertz::static_approach(t.fst, kh),
+            dzr: 2.0 * t.fst.sqrt() / kr,
+            dzt: t.fst / t.ktt,
+        };
+        m.check()?;
+        Ok(m)
+    }
+
+    fn check(&self) -> Result<()> {
+        let all = [
+            self.mc, self.ma, self.mr, self.mt, self.kz, self.fsnub, self.v_eps, self.kh, self.ch, self.kr,
+            self.cr, self.cr_ext, self.kt, self.ct, self.rc, self.rho, self.fst, self.dzh, self.dzr, self.dzt,
+        ];
+        if all.iter().any(|v| !v.is_finite()) {
+            return Err(Error::invalid("vehicle_track", "the parameters give a non-finite model constant"));
+        }
+        if self.v_eps <= 0.0 {
+            return Err(Error::invalid("solver.snub_v_eps", "must be positive"));
+        }
+        Ok(())
+    }
+
+    /// Tangent contact stiffness at the static load, N/m.
+    pub fn k_contact(&self) -> f64 {
+        self.kh * self.fst.cbrt()
+    }
+
+    /// Tangent rail/tie stiffness at the static load, N/m.
+    pub fn k_pad(&self) -> f64 {
+        self.kr * self.fst.sqrt()
+    }
+
+    /// The forces at (t, y) for excitation point `e`.
+    #[inline]
+    pub fn forces(&self, y: &[f64; N], e: &Point) -> Forces {
+        let [zc, za, zr, zt, vc, va, vr, vt, ..] = *y;
+        // row 5: suspension, Coulomb snubbing regularised
+        let s = self.rc * za - self.rho * zc;
+        let sd = self.rc * va - self.rho * vc;
+        let snub = self.fsnub * (sd / self.v_eps).tanh();
+        let fkz = self.kz * s + snub;
+        // rows 7-9: Hertz contact, never tensile
+        let dzw = zr - za + e.ez + self.dzh;
+        let dzwd = vr - va + e.ezd;
+        let fh = hertz::force(self.kh, dzw);
+        let fwz_raw = if dzw > 0.0 { fh + self.ch * dzwd } else { dzw };
+        let fwz = fwz_raw.max(0.0);
+        // rows 11-15: stiffening rail/tie spring, no tension, 1/5 damping in extension
+        let kj = self.kr * e.kfac;
+        let dztr = zt - zr + self.dzr;
+        let dztrd = vt - vr;
+        let fr = if dztr > 0.0 {
+            let u = 0.5 * kj * dztr;
+            u * u
+        } else {
+            0.0
+        };
+        let c = if dztrd > 0.0 { self.cr } else { self.cr * self.cr_ext };
+        let ftr_raw = if dztr > 0.0 { fr + c * dztrd } else { dztr };
+        let ftr = ftr_raw.max(0.0);
+        // rows 16-17: linear tie/ballast
+        let ftt = self.kt * (self.dzt - zt) - self.ct * vt;
+        Forces {
+            fkz,
+            snub,
+            sd,
+            fwz,
+            fwz_raw,
+            fh,
+            dzwd,
+            ftr,
+            ftr_raw,
+            fr,
+            dztr,
+            dztrd,
+            kj,
+            ftt,
+        }
+    }
+
+    /// Mechanical energy of the model (J): kinetic energy with the body's
+    /// energy-consistent mass ρ·M_c/4 (the body row reads M_c/4 · z̈_c = F_kz while the
+    /// spring acts through ρ), spring energies and the static-load potential F_st·z_a.
+    pub fn energy(&self, y: &[f64; N], e: &Point) -> f64 {
+        let [zc, za, zr, zt, vc, va, vr, vt, ..] = *y;
+        let ke = 0.5 * (self.rho * self.mc / 4.0) * vc * vc
+            + 0.5 * self.ma * va * va
+            + 0.5 * self.mr * vr * vr
+            + 0.5 * self.mt * vt * vt;
+        let s = self.rc * za - self.rho * zc;
+        let dzw = zr - za + e.ez + self.dzh;
+        let uh = if dzw > 0.0 {
+            (2.0 * self.kh / 3.0).powf(1.5) * dzw.powf(2.5) / 2.5
+        } else {
+            0.0
+        };
+        let dztr = zt - zr + self.dzr;
+        let kj = self.kr * e.kfac;
+        let ur = if dztr > 0.0 { kj * kj * dztr.powi(3) / 12.0 } else { 0.0 };
+        let db = self.dzt - zt;
+        ke + 0.5 * self.kz * s * s + uh + ur + 0.5 * self.kt * db * db + self.fst * za
+    }
+}
+
+/// All forces of one instant (N), with the pieces the energy account needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Forces {
+    /// Suspension force per spring group F_kz.
+    pub fkz: f64,
+    /// Its snubbing part.
+    pub snub: f64,
+    /// Suspension stroke rate ṡ, m/s.
+    pub sd: f64,
+    /// Wheel/rail force F_wz ≥ 0.
+    pub fwz: f64,
+    /// Unclamped contact force (spring + damper), or the approach (m) when apart: its
+    /// sign change is the contact loss/regain event.
+    pub fwz_raw: f64,
+    /// Hertz spring part.
+    pub fh: f64,
+    /// Contact closing rate, m/s.
+    pub dzwd: f64,
+    /// Rail/tie (tie-plate) force F_tr ≥ 0.
+    pub ftr: f64,
+    /// Unclamped rail/tie force, or deflection when separated (event).
+    pub ftr_raw: f64,
+    /// Rail/tie spring part.
+    pub fr: f64,
+    /// Rail/tie deflection, m.
+    pub dztr: f64,
+    /// Its rate, m/s.
+    pub dztrd: f64,
+    /// Current rail/tie constant K_J.
+    pub kj: f64,
+    /// Tie/ballast (ballast) force F_tt.
+    pub ftt: f64,
+}
+
+/// The model under an excitation: the ODE the solver integrates.
+pub struct Impact<'a> {
+    pub model: &'a FourDof,
+    pub exc: &'a Excitation,
+}
+
+impl Ode<N> for Impact<'_> {
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; N]) -> [f64; N] {
+        let m = self.model;
+        let e = self.exc.at(t);
+        let f = m.forces(y, &e);
+        let ac = 4.0 * f.fkz / m.mc;
+        let aa = (f.fwz - m.fst - m.rc * f.fkz) / m.ma;
+        let ar = (f.ftr - f.fwz) / m.mr;
+        let at = (f.ftt - f.ftr) / m.mt;
+        // dissipation: (actual force − spring force) × closing rate, ≥ 0 for every element
+        let d_susp = f.snub * f.sd;
+        let d_contact = (f.fwz - f.fh) * f.dzwd;
+        let d_pad = (f.ftr - f.fr) * f.dztrd;
+        let d_ballast = m.ct * y[7] * y[7];
+        // work of the excitation: contact force on the moving geometry, plus the energy a
+        // time-varying joint stiffness puts into the rail/tie spring (∂U/∂t)
+        let dur_dt = if f.dztr > 0.0 {
+            f.kj * (m.kr * e.kfac_d) * f.dztr.powi(3) / 6.0
+        } else {
+            0.0
+        };
+        let w_exc = f.fwz * e.ezd + dur_dt;
+        [
+            y[4], y[5], y[6], y[7], ac, aa, ar, at, d_susp, d_contact, d_pad, d_ballast, w_exc,
+        ]
+    }
+
+    fn scales(&self) -> [f64; N] {
+        let m = self.model;
+        let p = m.dzh;
+        let w = (m.k_contact() * (1.0 / m.ma + 1.0 / m.mr)).sqrt();
+        let v = p * w;
+        [p, p, p, p, v, v, v, v, 1.0, 1.0, 1.0, 1.0, 1.0]
+    }
+
+    fn error_controlled(&self) -> usize {
+        8
+    }
+
+    fn event_count(&self) -> usize {
+        2
+    }
+
+    #[inline]
+    fn event(&self, k: usize, t: f64, y: &[f64; N]) -> f64 {
+        let f = self.model.forces(y, &self.exc.at(t));
+        if k == 0 {
+            f.fwz_raw
+        } else {
+            f.ftr_raw
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets;
+
+    #[test]
+    fn static_state_is_an_exact_equilibrium() {
+        for (t, joint) in [(presets::table4_2_joint(), true), (presets::table4_2_flat(), false), (presets::table4_2_flat_empty(), false)] {
+            let m = FourDof::new(&t, joint, V_EPS_DEFAULT).unwrap();
+            let exc = Excitation { speed_m_s: 20.0, sources: vec![] };
+            let sys = Impact { model: &m, exc: &exc };
+            let d = sys.rhs(0.0, &[0.0; N]);
+            for (i, a) in d.iter().take(8).enumerate() {
+                // accelerations relative to g: round-off only
+                assert!(a.abs() < 1e-9 * 9.81, "state {i}: {a}");
+            }
+        }
+    }
+}

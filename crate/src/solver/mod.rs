@@ -1,0 +1,74 @@
+//! Time integration. One file per method (ode-solvers style): `dopri5` (adaptive
+//! Dormand-Prince 5(4) with dense output and event location) and `rk4` (classical
+//! fixed step, for cross-checks). Both run under a step budget and return a typed
+//! error instead of running unbounded.
+
+pub mod dopri5;
+pub mod rk4;
+
+/// A first-order system y' = f(t, y) of `N` states, the first `ne` error-controlled
+/// (the rest are quadratures such as dissipated energy).
+pub trait Ode<const N: usize> {
+    /// The derivative at (t, y).
+    fn rhs(&self, t: f64, y: &[f64; N]) -> [f64; N];
+
+    /// Absolute scale of each state for the error norm (units of that state).
+    fn scales(&self) -> [f64; N];
+
+    /// How many leading states enter the error norm.
+    fn error_controlled(&self) -> usize {
+        N
+    }
+
+    /// Number of event functions (sign changes located exactly, e.g. contact loss).
+    fn event_count(&self) -> usize {
+        0
+    }
+
+    /// Event function `k` at (t, y); an event is a sign change.
+    fn event(&self, _k: usize, _t: f64, _y: &[f64; N]) -> f64 {
+        0.0
+    }
+}
+
+/// What an observer asks the integrator to do after a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Control {
+    Continue,
+    Stop,
+}
+
+/// Integrator statistics.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Stats {
+    pub accepted: usize,
+    pub rejected: usize,
+    pub rhs_evals: usize,
+    pub events: usize,
+    /// Time reached (the end time unless an observer stopped early).
+    pub t_end: f64,
+}
+
+/// Integration settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Relative tolerance (dopri5) — the accuracy knob.
+    pub rtol: f64,
+    /// Largest step, s.
+    pub h_max: f64,
+    /// Fixed step for rk4, s.
+    pub h_fixed: f64,
+    /// Step budget: accepted + rejected steps.
+    pub max_steps: usize,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            rtol: 1e-6,
+            h_max: 1e-3,
+            h_fixed: 2e-6,
+            max_steps: 2_000_000,
+        }
+    }
+}

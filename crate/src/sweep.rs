@@ -1,0 +1,204 @@
+//! Sweeps and searches over many runs: the flat length × speed grid (Figs 4-10 and
+//! 4-11), lift-off critical speeds (Section 4.3's zero-load table), joint P1/P2 versus
+//! speed (Fig 4-7), and the questions asked after a wheel impact load detector alarm.
+//! Every loop reports progress and can be cancelled.
+
+use crate::error::{Error, Result};
+use crate::formulas::flat::{self, FlatShape};
+use crate::formulas::joint::JointGeometry;
+use crate::model::excitation::{Excitation, Source};
+use crate::model::four_dof::FourDof;
+use crate::sim::{self, RunSettings, Summary};
+
+/// Lead time before the flat first touches the rail, s (shows the static state).
+pub const FLAT_LEAD_S: f64 = 1e-3;
+/// Time simulated after the flat has passed, s.
+pub const FLAT_POST_S: f64 = 20e-3;
+
+/// A flat on a wheel of radius `radius_m`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlatSpec {
+    pub shape: FlatShape,
+    pub length_m: f64,
+    pub radius_m: f64,
+}
+
+impl FlatSpec {
+    /// The excitation at `speed` (one passage, first contact after [`FLAT_LEAD_S`]).
+    pub fn excitation(&self, speed_m_s: f64) -> Excitation {
+        Excitation {
+            speed_m_s,
+            sources: vec![Source::Flat {
+                shape: self.shape,
+                length_m: self.length_m,
+                depth_m: flat::depth(self.shape, self.length_m, self.radius_m),
+                radius_m: self.radius_m,
+                start_m: speed_m_s * FLAT_LEAD_S,
+                period_m: None,
+            }],
+        }
+    }
+
+    /// Run length for one passage at `speed`, s.
+    pub fn duration(&self, speed_m_s: f64, post_s: f64) -> f64 {
+        FLAT_LEAD_S + self.length_m / speed_m_s + post_s
+    }
+}
+
+/// One flat impact.
+pub fn flat_impact(model: &FourDof, flat: &FlatSpec, speed_m_s: f64, post_s: f64, rs: &RunSettings) -> Result<Summary> {
+    let exc = flat.excitation(speed_m_s);
+    sim::run(model, &exc, flat.duration(speed_m_s, post_s), None, rs).map(|r| r.0)
+}
+
+/// One joint passage: from the start of the long dip to 40 ms after the gap.
+pub fn joint_passage(model: &FourDof, geom: &JointGeometry, speed_m_s: f64, rs: &RunSettings) -> Result<(Summary, Option<sim::History>)> {
+    let exc = Excitation {
+        speed_m_s,
+        sources: vec![Source::Joint { geom: *geom, start_m: 0.0 }],
+    };
+    let gap = geom.gap_m() / speed_m_s;
+    sim::run(model, &exc, gap + 40e-3, Some(gap), rs)
+}
+
+/// A grid cell of the flat sweep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cell {
+    pub peak_fwz_n: f64,
+    pub peak_ftr_n: f64,
+    pub zero_load: bool,
+}
+
+/// The flat length × speed grid: `cells[i_len * speeds.len() + i_speed]`.
+pub fn flat_grid(
+    model: &FourDof,
+    shape: FlatShape,
+    radius_m: f64,
+    lengths_m: &[f64],
+    speeds_m_s: &[f64],
+    post_s: f64,
+    rs: &RunSettings,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<Vec<Cell>> {
+    let total = (lengths_m.len() * speeds_m_s.len()).max(1);
+    let mut out = Vec::with_capacity(total);
+    for &l in lengths_m {
+        let spec = FlatSpec { shape, length_m: l, radius_m };
+        for &v in speeds_m_s {
+            let s = flat_impact(model, &spec, v, post_s, rs)?;
+            out.push(Cell {
+                peak_fwz_n: s.peak_fwz_n,
+                peak_ftr_n: s.peak_ftr_n,
+                zero_load: s.has_zero_load(),
+            });
+            if !progress(out.len() as f64 / total as f64) {
+                return Err(Error::Cancelled);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Result of a lift-off search for one flat.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Liftoff {
+    pub length_m: f64,
+    /// Lowest speed with a zero-load interval, m/s; `None` if none up to the maximum.
+    pub critical_m_s: Option<f64>,
+    /// Speed resolution of the answer, m/s.
+    pub resolution_m_s: f64,
+}
+
+/// The lowest speed in [v_lo, v_hi] at which the wheel loses contact: scanned on
+/// `n_scan` speeds, then bisected to `tol_m_s`.
+pub fn liftoff_speed(
+    model: &FourDof,
+    flat: &FlatSpec,
+    v_lo: f64,
+    v_hi: f64,
+    n_scan: usize,
+    tol_m_s: f64,
+    rs: &RunSettings,
+    cancel: &mut dyn FnMut() -> bool,
+) -> Result<Liftoff> {
+    let lifts = |v: f64| flat_impact(model, flat, v, FLAT_POST_S, rs).map(|s| s.has_zero_load());
+    let n = n_scan.max(2);
+    let mut prev = v_lo;
+    if lifts(v_lo)? {
+        return Ok(Liftoff { length_m: flat.length_m, critical_m_s: Some(v_lo), resolution_m_s: 0.0 });
+    }
+    for i in 1..n {
+        if !cancel() {
+            return Err(Error::Cancelled);
+        }
+        let v = v_lo + (v_hi - v_lo) * i as f64 / (n - 1) as f64;
+        if lifts(v)? {
+            let (mut a, mut b) = (prev, v);
+            while b - a > tol_m_s {
+                if !cancel() {
+                    return Err(Error::Cancelled);
+                }
+                let m = 0.5 * (a + b);
+                if lifts(m)? {
+                    b = m;
+                } else {
+                    a = m;
+                }
+            }
+            return Ok(Liftoff { length_m: flat.length_m, critical_m_s: Some(0.5 * (a + b)), resolution_m_s: b - a });
+        }
+        prev = v;
+    }
+    Ok(Liftoff { length_m: flat.length_m, critical_m_s: None, resolution_m_s: (v_hi - v_lo) / (n - 1) as f64 })
+}
+
+/// Where a scanned function crosses a level: each bracket [a, b] refined by bisection
+/// to `tol`. `f` returns the value at a point. Returns the crossing points with the
+/// direction (+1 rising through the level, −1 falling).
+pub fn crossings(
+    xs: &[f64],
+    level: f64,
+    tol: f64,
+    f: &mut dyn FnMut(f64) -> Result<f64>,
+    cancel: &mut dyn FnMut(f64) -> bool,
+) -> Result<(Vec<(f64, i8)>, Vec<f64>)> {
+    let mut vals = Vec::with_capacity(xs.len());
+    for (i, &x) in xs.iter().enumerate() {
+        vals.push(f(x)?);
+        if !cancel(0.7 * (i + 1) as f64 / xs.len() as f64) {
+            return Err(Error::Cancelled);
+        }
+    }
+    let mut out = Vec::new();
+    for i in 1..xs.len() {
+        let (fa, fb) = (vals[i - 1] - level, vals[i] - level);
+        if (fa < 0.0) == (fb < 0.0) {
+            continue;
+        }
+        let dir = if fb >= 0.0 { 1 } else { -1 };
+        let (mut a, mut b, mut ga) = (xs[i - 1], xs[i], fa);
+        while (b - a).abs() > tol {
+            let m = 0.5 * (a + b);
+            let gm = f(m)? - level;
+            if (gm < 0.0) == (ga < 0.0) {
+                a = m;
+                ga = gm;
+            } else {
+                b = m;
+            }
+        }
+        out.push((0.5 * (a + b), dir));
+        if !cancel(0.7 + 0.3 * i as f64 / xs.len() as f64) {
+            return Err(Error::Cancelled);
+        }
+    }
+    Ok((out, vals))
+}
+
+/// Evenly spaced values from `a` to `b` inclusive.
+pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
+    if n <= 1 {
+        return vec![a];
+    }
+    (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect()
+}
