@@ -30,6 +30,9 @@ pub struct RunSettings {
     pub keep_history: bool,
     /// Low-pass cut-off for P2 (zero-phase), Hz; `None` for the raw force.
     pub p2_lowpass_hz: Option<f64>,
+    /// Record the wheel/rail force at `record_dt` (needed for P2 and the pulse width;
+    /// sweeps of peaks switch it off).
+    pub record: bool,
 }
 
 impl Default for RunSettings {
@@ -40,6 +43,7 @@ impl Default for RunSettings {
             record_dt: 2.5e-5,
             keep_history: false,
             p2_lowpass_hz: Some(200.0),
+            record: true,
         }
     }
 }
@@ -163,6 +167,41 @@ impl PeakTracker {
         }
     }
 
+    /// Updates from samples at θ = 1/K … 1 of a whole step, refining an interior maximum.
+    #[inline]
+    fn update<const K: usize>(&mut self, step: &Step<N>, vals: &[f64; K], f: &impl Fn(f64, &[f64; N]) -> f64) {
+        let mut imax = 0;
+        for j in 1..K {
+            if vals[j] > vals[imax] {
+                imax = j;
+            }
+        }
+        if vals[imax] <= self.best {
+            return;
+        }
+        let h = step.t1 - step.t0;
+        self.best = vals[imax];
+        self.t_best = step.t0 + h * (imax + 1) as f64 / K as f64;
+        if imax + 1 < K {
+            let (best, t) = golden(step, f, step.t0 + h * imax as f64 / K as f64, step.t0 + h * (imax + 2) as f64 / K as f64);
+            if best > self.best {
+                self.best = best;
+                self.t_best = t;
+            }
+        }
+    }
+
+    /// Updates from samples without refinement.
+    #[inline]
+    fn update_coarse<const K: usize>(&mut self, step: &Step<N>, vals: &[f64; K]) {
+        for (j, v) in vals.iter().enumerate() {
+            if *v > self.best {
+                self.best = *v;
+                self.t_best = step.t0 + (step.t1 - step.t0) * (j + 1) as f64 / K as f64;
+            }
+        }
+    }
+
     #[inline]
     fn observe(&mut self, step: &Step<N>, f: &impl Fn(f64, &[f64; N]) -> f64, refine: bool) {
         let a = step.t0.max(self.lo);
@@ -186,29 +225,9 @@ impl PeakTracker {
         let mut best = vals[imax];
         let mut t_best = a + (b - a) * imax as f64 / K as f64;
         if refine && imax > 0 && imax < K && best > self.best {
-            // golden-section between the neighbouring samples
-            let (mut x0, mut x1) = (a + (b - a) * (imax - 1) as f64 / K as f64, a + (b - a) * (imax + 1) as f64 / K as f64);
-            let g = 0.618_033_988_749_894_8;
-            let mut c = x1 - g * (x1 - x0);
-            let mut d = x0 + g * (x1 - x0);
-            let mut fc = f(c, &step.dense(c));
-            let mut fd = f(d, &step.dense(d));
-            for _ in 0..16 {
-                if fc > fd {
-                    x1 = d;
-                    d = c;
-                    fd = fc;
-                    c = x1 - g * (x1 - x0);
-                    fc = f(c, &step.dense(c));
-                } else {
-                    x0 = c;
-                    c = d;
-                    fc = fd;
-                    d = x0 + g * (x1 - x0);
-                    fd = f(d, &step.dense(d));
-                }
-            }
-            let (tm, fm) = if fc > fd { (c, fc) } else { (d, fd) };
+            let x0 = a + (b - a) * (imax - 1) as f64 / K as f64;
+            let x1 = a + (b - a) * (imax + 1) as f64 / K as f64;
+            let (fm, tm) = golden(step, f, x0, x1);
             if fm > best {
                 best = fm;
                 t_best = tm;
@@ -218,6 +237,35 @@ impl PeakTracker {
             self.best = best;
             self.t_best = t_best;
         }
+    }
+}
+
+/// Golden-section search for the maximum of `f` on the dense output in [x0, x1].
+fn golden(step: &Step<N>, f: &impl Fn(f64, &[f64; N]) -> f64, mut x0: f64, mut x1: f64) -> (f64, f64) {
+    let g = 0.618_033_988_749_894_8;
+    let mut c = x1 - g * (x1 - x0);
+    let mut d = x0 + g * (x1 - x0);
+    let mut fc = f(c, &step.dense(c));
+    let mut fd = f(d, &step.dense(d));
+    for _ in 0..16 {
+        if fc > fd {
+            x1 = d;
+            d = c;
+            fd = fc;
+            c = x1 - g * (x1 - x0);
+            fc = f(c, &step.dense(c));
+        } else {
+            x0 = c;
+            c = d;
+            fc = fd;
+            d = x0 + g * (x1 - x0);
+            fd = f(d, &step.dense(d));
+        }
+    }
+    if fc > fd {
+        (fc, c)
+    } else {
+        (fd, d)
     }
 }
 
@@ -232,10 +280,10 @@ pub fn run(model: &FourDof, exc: &Excitation, t_end_s: f64, gap_s: Option<f64>, 
     let e0 = model.energy(&y0, &exc.at(0.0));
     let fwz_of = |t: f64, y: &[f64; N]| model.forces(y, &exc.at(t)).fwz;
     let ftr_of = |t: f64, y: &[f64; N]| model.forces(y, &exc.at(t)).ftr;
-    let ftt_of = |t: f64, y: &[f64; N]| model.forces(y, &exc.at(t)).ftt;
     let mut pk_w = PeakTracker::new(0.0, t_end_s);
     let mut pk_r = PeakTracker::new(0.0, t_end_s);
     let mut pk_t = PeakTracker::new(0.0, t_end_s);
+    let record = rs.record || rs.keep_history || gap_s.is_some();
     let p1_window = gap_s.map(|g| (g, g + 3e-3));
     let mut pk_p1 = p1_window.map(|(a, b)| PeakTracker::new(a, b));
     let mut pk_p1r = p1_window.map(|(a, b)| PeakTracker::new(a, b));
@@ -250,9 +298,23 @@ pub fn run(model: &FourDof, exc: &Excitation, t_end_s: f64, gap_s: Option<f64>, 
     let dt = rs.record_dt.max(1e-7);
     let max_rec = 2_000_000usize;
     let mut observer = |s: &Step<N>| {
-        pk_w.observe(s, &fwz_of, true);
-        pk_r.observe(s, &ftr_of, true);
-        pk_t.observe(s, &ftt_of, false);
+        // one pass of samples inside the step feeds every peak and the contact state
+        const K: usize = 4;
+        let mut fw = [0.0; K];
+        let mut fr = [0.0; K];
+        let mut ft = [0.0; K];
+        let h = s.t1 - s.t0;
+        for j in 0..K {
+            let t = s.t0 + h * (j + 1) as f64 / K as f64;
+            let y = if j + 1 == K { s.y1 } else { s.dense(t) };
+            let f = model.forces(&y, &exc.at(t));
+            fw[j] = f.fwz;
+            fr[j] = f.ftr;
+            ft[j] = f.ftt;
+        }
+        pk_w.update(s, &fw, &fwz_of);
+        pk_r.update(s, &fr, &ftr_of);
+        pk_t.update_coarse(s, &ft);
         if let Some(p) = pk_p1.as_mut() {
             p.observe(s, &fwz_of, true);
         }
@@ -260,9 +322,9 @@ pub fn run(model: &FourDof, exc: &Excitation, t_end_s: f64, gap_s: Option<f64>, 
             p.observe(s, &ftr_of, true);
         }
         // contact state at the step end (events put step ends on contact changes)
-        let f1 = fwz_of(s.t1, &s.y1);
-        let mid = fwz_of(0.5 * (s.t0 + s.t1), &s.dense(0.5 * (s.t0 + s.t1)));
-        min_fwz = min_fwz.min(f1).min(mid);
+        let f1 = fw[K - 1];
+        let mid = fw.iter().copied().fold(f64::INFINITY, f64::min);
+        min_fwz = min_fwz.min(mid);
         match (airborne_since, f1 <= 0.0 || mid <= 0.0) {
             (None, true) => airborne_since = Some(if mid <= 0.0 { s.t0 } else { s.t1 }),
             (Some(t0), false) => {
@@ -271,7 +333,7 @@ pub fn run(model: &FourDof, exc: &Excitation, t_end_s: f64, gap_s: Option<f64>, 
             }
             _ => {}
         }
-        while next_rec <= s.t1 + 1e-15 && rec_t.len() < max_rec {
+        while record && next_rec <= s.t1 + 1e-15 && rec_t.len() < max_rec {
             let t = next_rec.min(s.t1);
             let y = s.dense(t);
             let e = exc.at(t);
@@ -369,6 +431,9 @@ fn window_max(t: &[f64], f: &[f64], lo: f64, hi: f64) -> (f64, f64) {
 }
 
 fn pulse_width(t: &[f64], f: &[f64], t_peak: f64, fst: f64) -> f64 {
+    // base width of the impact spike: from the minimum that precedes the peak (the
+    // landing, after an airborne interval) to the first return to the static load or
+    // the next minimum after it
     if t.is_empty() || !t_peak.is_finite() {
         return 0.0;
     }
@@ -377,11 +442,11 @@ fn pulse_width(t: &[f64], f: &[f64], t_peak: f64, fst: f64) -> f64 {
         return 0.0;
     }
     let mut a = i;
-    while a > 0 && f[a - 1] > fst {
+    while a > 0 && f[a - 1] <= f[a] {
         a -= 1;
     }
     let mut b = i;
-    while b + 1 < f.len() && f[b + 1] > fst {
+    while b + 1 < f.len() && f[b + 1] > fst && f[b + 1] <= f[b] {
         b += 1;
     }
     t[b] - t[a]

@@ -12,6 +12,8 @@ use crate::sim::{self, RunSettings, Summary};
 
 /// Lead time before the flat first touches the rail, s (shows the static state).
 pub const FLAT_LEAD_S: f64 = 1e-3;
+/// Default relative tolerance of sweeps (peaks within 0.5 % of converged; `bench` measures it).
+pub const SWEEP_RTOL: f64 = 1e-5;
 /// Time simulated after the flat has passed, s.
 pub const FLAT_POST_S: f64 = 20e-3;
 
@@ -48,7 +50,16 @@ impl FlatSpec {
 /// One flat impact.
 pub fn flat_impact(model: &FourDof, flat: &FlatSpec, speed_m_s: f64, post_s: f64, rs: &RunSettings) -> Result<Summary> {
     let exc = flat.excitation(speed_m_s);
-    sim::run(model, &exc, flat.duration(speed_m_s, post_s), None, rs).map(|r| r.0)
+    // peaks and contact loss need no recorded history
+    let rs = RunSettings { record: false, keep_history: false, ..*rs };
+    sim::run(model, &exc, flat.duration(speed_m_s, post_s), None, &rs).map(|r| r.0)
+}
+
+/// One flat impact with the force history recorded (for the pulse width).
+pub fn flat_impact_recorded(model: &FourDof, flat: &FlatSpec, speed_m_s: f64, rs: &RunSettings) -> Result<Summary> {
+    let exc = flat.excitation(speed_m_s);
+    let rs = RunSettings { record: true, ..*rs };
+    sim::run(model, &exc, flat.duration(speed_m_s, FLAT_POST_S), None, &rs).map(|r| r.0)
 }
 
 /// One joint passage: from the start of the long dip to 40 ms after the gap.

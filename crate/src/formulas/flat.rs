@@ -39,10 +39,8 @@ pub fn rounded_error(x_m: f64, l_m: f64, d_m: f64) -> (f64, f64) {
         return (0.0, 0.0);
     }
     let w = std::f64::consts::TAU / l_m;
-    (
-        -0.5 * d_m * (1.0 - (w * x_m).cos()),
-        -0.5 * d_m * w * (w * x_m).sin(),
-    )
+    let (s, c) = (w * x_m).sin_cos();
+    (-0.5 * d_m * (1.0 - c), -0.5 * d_m * w * s)
 }
 
 /// British Rail "rounded" flat depth d = L²/(16 R_w) (Section 4.3; Eq 9's D_f), m.

@@ -32,7 +32,8 @@ pub struct FourDof {
     pub kz: f64,
     /// Snubbing force FSNUB, N.
     pub fsnub: f64,
-    /// Regularisation speed of the Coulomb snubber: F = FSNUB·tanh(ṡ/v_eps), m/s.
+    /// Regularisation speed of the Coulomb snubber: F = FSNUB·u/√(1 + u²), u = ṡ/v_eps,
+    /// m/s (a smooth sign function like tanh, a third of its cost).
     pub v_eps: f64,
     /// Hertz constant K_H (Table 4-1 row 7), N^(2/3)/m.
     pub kh: f64,
@@ -129,7 +130,8 @@ impl FourDof {
         // row 5: suspension, Coulomb snubbing regularised
         let s = self.rc * za - self.rho * zc;
         let sd = self.rc * va - self.rho * vc;
-        let snub = self.fsnub * (sd / self.v_eps).tanh();
+        let u = sd / self.v_eps;
+        let snub = self.fsnub * u / (1.0 + u * u).sqrt();
         let fkz = self.kz * s + snub;
         // rows 7-9: Hertz contact, never tensile
         let dzw = zr - za + e.ez + self.dzh;
@@ -276,6 +278,13 @@ impl Ode<N> for Impact<'_> {
 
     fn event_count(&self) -> usize {
         2
+    }
+
+    #[inline]
+    fn events(&self, t: f64, y: &[f64; N], out: &mut [f64]) {
+        let f = self.model.forces(y, &self.exc.at(t));
+        out[0] = f.fwz_raw;
+        out[1] = f.ftr_raw;
     }
 
     #[inline]

@@ -183,7 +183,9 @@ pub fn integrate<const N: usize, S: Ode<N>>(
     let mut stats = Stats::default();
     let mut t = t0;
     let mut y = y0;
-    let mut g_prev: Vec<f64> = (0..nev).map(|k| sys.event(k, t, &y)).collect();
+    let mut g_prev = vec![0.0; nev];
+    sys.events(t, &y, &mut g_prev);
+    let mut g1 = vec![0.0; nev];
     let mut h = (set.h_max).min((t_end - t0).abs()).max(1e-12) * 0.01;
     let mut bps: Vec<f64> = breakpoints
         .iter()
@@ -240,9 +242,9 @@ pub fn integrate<const N: usize, S: Ode<N>>(
             let mut landed = None;
             if nev > 0 {
                 let mut best: Option<(f64, usize)> = None;
+                sys.events(step.t1, &step.y1, &mut g1);
                 for (k, gp) in g_prev.iter().enumerate() {
-                    let g1 = sys.event(k, step.t1, &step.y1);
-                    if sign_change(*gp, g1) {
+                    if sign_change(*gp, g1[k]) {
                         let te = locate(sys, k, &step, *gp);
                         if best.is_none_or(|(tb, _)| te < tb) {
                             best = Some((te, k));
@@ -265,13 +267,18 @@ pub fn integrate<const N: usize, S: Ode<N>>(
             let ctrl = observe(&step);
             t = step.t1;
             y = step.y1;
-            for (k, gp) in g_prev.iter_mut().enumerate() {
-                let g = sys.event(k, t, &y);
-                // after landing on an event, record the side it crossed to
-                *gp = match landed {
-                    Some((kk, before)) if kk == k => -before.signum() * g.abs().max(f64::MIN_POSITIVE),
-                    _ => g,
-                };
+            if nev > 0 {
+                if landed.is_some() {
+                    sys.events(t, &y, &mut g1);
+                }
+                for (k, gp) in g_prev.iter_mut().enumerate() {
+                    let g = g1[k];
+                    // after landing on an event, record the side it crossed to
+                    *gp = match landed {
+                        Some((kk, before)) if kk == k => -before.signum() * g.abs().max(f64::MIN_POSITIVE),
+                        _ => g,
+                    };
+                }
             }
             if landed.is_some() {
                 // the right-hand side may jump at the event: no FSAL reuse

@@ -29,6 +29,13 @@ pub trait Ode<const N: usize> {
     fn event(&self, _k: usize, _t: f64, _y: &[f64; N]) -> f64 {
         0.0
     }
+
+    /// All event functions at once into `out` (override when they share work).
+    fn events(&self, t: f64, y: &[f64; N], out: &mut [f64]) {
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = self.event(k, t, y);
+        }
+    }
 }
 
 /// What an observer asks the integrator to do after a step.
