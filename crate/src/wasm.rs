@@ -8,7 +8,8 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::error::Error;
-use crate::output::{suffix, Output};
+use crate::output::{suffix, Column, Output};
+use crate::units::{Quantity, System};
 
 /// Installs a panic hook that reports panics on the console with their message. No
 /// user input should reach a panic; this is the safety net that keeps one readable.
@@ -52,9 +53,13 @@ fn output_to_js(out: &Output) -> JsValue {
         set(&so, "title", &JsValue::from_str(&s.title));
         set(&so, "log_y", &JsValue::from_bool(s.log_y));
         set(&so, &format!("{}{}", s.x.key, suffix(s.x.quantity)), &f64s(&s.x_data));
+        let ycols = Array::new();
         for (c, d) in &s.y {
             set(&so, &format!("{}{}", c.key, suffix(c.quantity)), &f64s(d));
+            ycols.push(&column_meta(c));
         }
+        set(&so, "x", &column_meta(&s.x));
+        set(&so, "y", &ycols);
         set(&series, &s.key, &so);
     }
     let grids = Object::new();
@@ -66,6 +71,9 @@ fn output_to_js(out: &Output) -> JsValue {
         set(&go, &format!("{}{}", g.x.key, suffix(g.x.quantity)), &f64s(&g.x_data));
         set(&go, &format!("{}{}", g.y.key, suffix(g.y.quantity)), &f64s(&g.y_data));
         set(&go, &format!("{}{}", g.z.key, suffix(g.z.quantity)), &f64s(&g.z_data));
+        set(&go, "x", &column_meta(&g.x));
+        set(&go, "y", &column_meta(&g.y));
+        set(&go, "z", &column_meta(&g.z));
         set(&grids, &g.key, &go);
     }
     if obj.is_object() {
@@ -73,6 +81,22 @@ fn output_to_js(out: &Output) -> JsValue {
         set(&obj, "grids", &grids);
     }
     obj
+}
+
+/// `{ key, si_key, label, quantity, unit_us, unit_si, factor_us, factor_si }`:
+/// display value = SI value / factor.
+fn column_meta(c: &Column) -> JsValue {
+    let q = c.quantity;
+    to_js(&serde_json::json!({
+        "key": c.key,
+        "si_key": format!("{}{}", c.key, suffix(q)),
+        "label": c.label,
+        "quantity": q,
+        "unit_us": q.display_unit(System::Us),
+        "unit_si": q.display_unit(System::Si),
+        "factor_us": q.display_factor(System::Us),
+        "factor_si": q.display_factor(System::Si),
+    }))
 }
 
 fn set(o: &JsValue, k: &str, v: &JsValue) {
@@ -132,4 +156,136 @@ pub fn validation_rows() -> JsValue {
 #[wasm_bindgen(js_name = scenarioKinds)]
 pub fn scenario_kinds() -> JsValue {
     to_js(&crate::scenario::KINDS)
+}
+
+/// Display unit and factor (SI per display unit) of a quantity name such as "force".
+#[wasm_bindgen(js_name = unitOf)]
+pub fn unit_of(quantity: &str, system: &str) -> Result<JsValue, JsValue> {
+    let q: Quantity = serde_json::from_value(serde_json::Value::String(quantity.into()))
+        .map_err(|_| errors_to_js(&Error::invalid("quantity", format!("unknown quantity '{quantity}'"))))?;
+    let sys = System::parse(system, "units").map_err(|e| errors_to_js(&e))?;
+    Ok(to_js(&serde_json::json!({ "unit": q.display_unit(sys), "factor": q.display_factor(sys), "units": q.unit_list() })))
+}
+
+/// Parses a value typed by a user (`"65 mph"`, or a bare number in `system`'s display
+/// unit) to SI. Rejects with `{ field, message }` naming `field`.
+#[wasm_bindgen(js_name = parseInput)]
+pub fn parse_input(text: &str, quantity: &str, system: &str, field: &str) -> Result<f64, JsValue> {
+    let q: Quantity = serde_json::from_value(serde_json::Value::String(quantity.into()))
+        .map_err(|_| errors_to_js(&Error::invalid(field, format!("unknown quantity '{quantity}'"))))?;
+    let sys = System::parse(system, "units").map_err(|e| errors_to_js(&e))?;
+    let t = text.trim();
+    let bare = t.parse::<f64>().ok();
+    let v = match bare {
+        Some(x) if x.is_finite() => x * q.display_factor(sys),
+        Some(_) => return Err(errors_to_js(&Error::NotFinite { field: field.into(), quantity: q })),
+        None => crate::units::parse_quantity(t, q, field).map_err(|e| errors_to_js(&e))?,
+    };
+    Ok(v)
+}
+
+/// A drawn chart: keeps the pixel ↔ data transform so JS can read the value under the
+/// pointer without repeating chart geometry.
+#[wasm_bindgen]
+pub struct Chart {
+    tr: crate::chart::Transform,
+}
+
+#[wasm_bindgen]
+impl Chart {
+    /// Data coordinates `[x, y]` at canvas pixel (px, py) in backing-store pixels, or
+    /// `undefined` outside the plotting area.
+    #[wasm_bindgen(js_name = toData)]
+    pub fn to_data(&self, px: f64, py: f64) -> Option<Vec<f64>> {
+        self.tr.to_data(px, py).map(|(x, y)| vec![x, y])
+    }
+
+    /// The plotting area in backing-store pixels: `[x0, x1, y0, y1]`.
+    #[wasm_bindgen(js_name = plotArea)]
+    pub fn plot_area(&self) -> Vec<f64> {
+        vec![self.tr.px0, self.tr.px1, self.tr.py0, self.tr.py1]
+    }
+}
+
+#[derive(serde::Deserialize)]
+struct LineSpecJs {
+    title: String,
+    x_label: String,
+    y_label: String,
+    labels: Vec<String>,
+    #[serde(default)]
+    log_y: bool,
+    #[serde(default)]
+    hlines: Vec<(f64, String)>,
+    #[serde(default = "one")]
+    scale: f64,
+}
+
+#[derive(serde::Deserialize)]
+struct HeatSpecJs {
+    title: String,
+    x_label: String,
+    y_label: String,
+    z_label: String,
+    #[serde(default)]
+    levels: Vec<(f64, String)>,
+    #[serde(default = "one")]
+    scale: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+fn js_err(msg: String) -> JsValue {
+    errors_to_js(&Error::invalid("chart", msg))
+}
+
+/// Draws a line chart on `canvas` (values already in display units). `ys` is an array
+/// of `Float64Array`, one per label.
+#[wasm_bindgen(js_name = drawLines)]
+pub fn draw_lines(canvas: web_sys::HtmlCanvasElement, spec: JsValue, x: &[f64], ys: Array) -> Result<Chart, JsValue> {
+    let spec: LineSpecJs = serde_wasm_bindgen::from_value(spec).map_err(|e| js_err(e.to_string()))?;
+    let data: Vec<Vec<f64>> = ys.iter().map(|v| Float64Array::from(v).to_vec()).collect();
+    if data.iter().any(|d| d.len() != x.len()) || data.len() != spec.labels.len() {
+        return Err(js_err("series lengths do not match".into()));
+    }
+    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| js_err("no 2-D context on the canvas".into()))?;
+    let root = plotters::prelude::IntoDrawingArea::into_drawing_area(backend);
+    let line = crate::chart::LineSpec {
+        title: &spec.title,
+        x_label: &spec.x_label,
+        y_label: &spec.y_label,
+        x,
+        series: spec.labels.iter().map(String::as_str).zip(data.iter().map(Vec::as_slice)).collect(),
+        log_y: spec.log_y,
+        hlines: spec.hlines,
+        scale: spec.scale,
+    };
+    let tr = crate::chart::draw_lines(&root, &line).map_err(js_err)?;
+    root.present().map_err(|e| js_err(format!("{e:?}")))?;
+    Ok(Chart { tr })
+}
+
+/// Draws a heatmap on `canvas` (values in display units); `mark` flags cells (zero load).
+#[wasm_bindgen(js_name = drawHeatmap)]
+pub fn draw_heatmap(canvas: web_sys::HtmlCanvasElement, spec: JsValue, x: &[f64], y: &[f64], z: &[f64], mark: Option<Vec<f64>>) -> Result<Chart, JsValue> {
+    let spec: HeatSpecJs = serde_wasm_bindgen::from_value(spec).map_err(|e| js_err(e.to_string()))?;
+    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| js_err("no 2-D context on the canvas".into()))?;
+    let root = plotters::prelude::IntoDrawingArea::into_drawing_area(backend);
+    let heat = crate::chart::HeatSpec {
+        title: &spec.title,
+        x_label: &spec.x_label,
+        y_label: &spec.y_label,
+        z_label: &spec.z_label,
+        x,
+        y,
+        z,
+        levels: spec.levels,
+        mark: mark.as_deref(),
+        scale: spec.scale,
+    };
+    let tr = crate::chart::draw_heatmap(&root, &heat).map_err(js_err)?;
+    root.present().map_err(|e| js_err(format!("{e:?}")))?;
+    Ok(Chart { tr })
 }
