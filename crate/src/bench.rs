@@ -70,7 +70,11 @@ pub fn run(quick: bool) -> Result<Report> {
     let mut rs = RunSettings::default();
     rs.solver.rtol = crate::sweep::SWEEP_RTOL;
     // one impact, repeated for a stable figure
-    let spec = FlatSpec { shape: FlatShape::Rounded, length_m: 2.0 * INCH, radius_m: t.rwhl };
+    let spec = FlatSpec {
+        shape: FlatShape::Rounded,
+        length_m: 2.0 * INCH,
+        radius_m: t.rwhl,
+    };
     let reps = 200;
     let t0 = Instant::now();
     for _ in 0..reps {
@@ -88,7 +92,16 @@ pub fn run(quick: bool) -> Result<Report> {
     let lengths = sweep::linspace(0.5 * INCH, 4.0 * INCH, n);
     let speeds = sweep::linspace(5.0 * MPH, 100.0 * MPH, n);
     let t0 = Instant::now();
-    let grid = sweep::flat_grid(&m, FlatShape::Rounded, t.rwhl, &lengths, &speeds, sweep::FLAT_POST_S, &rs, &mut |_| true)?;
+    let grid = sweep::flat_grid(
+        &m,
+        FlatShape::Rounded,
+        t.rwhl,
+        &lengths,
+        &speeds,
+        sweep::FLAT_POST_S,
+        &rs,
+        &mut |_| true,
+    )?;
     let sweep_s = t0.elapsed().as_secs_f64();
     // accuracy: a sample of cells against a tight tolerance
     let mut tight = RunSettings::default();
@@ -97,7 +110,11 @@ pub fn run(quick: bool) -> Result<Report> {
     let mut sampled = 0;
     for i in (0..n).step_by((n / 7).max(1)) {
         for j in (0..n).step_by((n / 7).max(1)) {
-            let spec = FlatSpec { shape: FlatShape::Rounded, length_m: lengths[i], radius_m: t.rwhl };
+            let spec = FlatSpec {
+                shape: FlatShape::Rounded,
+                length_m: lengths[i],
+                radius_m: t.rwhl,
+            };
             let r = sweep::flat_impact(&m, &spec, speeds[j], sweep::FLAT_POST_S, &tight)?;
             let c = grid[i * n + j];
             max_err = max_err.max((c.peak_fwz_n / r.peak_fwz_n - 1.0).abs());

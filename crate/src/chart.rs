@@ -96,12 +96,29 @@ fn err<E: std::fmt::Debug>(e: E) -> String {
 }
 
 /// Draws a line chart.
-pub fn draw_lines<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &LineSpec<'_>) -> Result<Transform, String> {
+pub fn draw_lines<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &LineSpec<'_>,
+) -> Result<Transform, String> {
     root.fill(&WHITE).map_err(err)?;
     let k = s.scale.clamp(0.5, 4.0);
-    let fy = |y: f64| if s.log_y { if y > 0.0 { y.log10() } else { f64::NAN } } else { y };
+    let fy = |y: f64| {
+        if s.log_y {
+            if y > 0.0 {
+                y.log10()
+            } else {
+                f64::NAN
+            }
+        } else {
+            y
+        }
+    };
     let (x0, x1) = range(s.x.iter().copied()).ok_or("chart: no finite x values")?;
-    let ys = s.series.iter().flat_map(|(_, v)| v.iter().map(|y| fy(*y))).chain(s.hlines.iter().map(|h| fy(h.0)));
+    let ys = s
+        .series
+        .iter()
+        .flat_map(|(_, v)| v.iter().map(|y| fy(*y)))
+        .chain(s.hlines.iter().map(|h| fy(h.0)));
     let (mut y0, mut y1) = range(ys).ok_or("chart: no finite y values")?;
     if !s.log_y {
         if y0 > 0.0 && y0 < 0.3 * y1 {
@@ -137,15 +154,17 @@ pub fn draw_lines<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &LineSpe
         .map_err(err)?;
     for (i, (label, ys)) in s.series.iter().enumerate() {
         let c = PALETTE[i % PALETTE.len()];
-        let pts: Vec<(f64, f64)> = s
-            .x
-            .iter()
-            .zip(ys.iter())
-            .map(|(x, y)| (*x, fy(*y)))
-            .filter(|(x, y)| x.is_finite() && y.is_finite())
-            .collect();
+        let pts: Vec<(f64, f64)> =
+            s.x.iter()
+                .zip(ys.iter())
+                .map(|(x, y)| (*x, fy(*y)))
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .collect();
         chart
-            .draw_series(LineSeries::new(pts, c.stroke_width((1.6 * k).max(1.0) as u32)))
+            .draw_series(LineSeries::new(
+                pts,
+                c.stroke_width((1.6 * k).max(1.0) as u32),
+            ))
             .map_err(err)?
             .label(*label)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
@@ -156,9 +175,18 @@ pub fn draw_lines<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &LineSpe
             continue;
         }
         let style = ShapeStyle::from(&RGBColor(200, 0, 0)).stroke_width(k.max(1.0) as u32);
-        chart.draw_series(std::iter::once(PathElement::new(vec![(x0, y), (x1, y)], style))).map_err(err)?;
         chart
-            .draw_series(std::iter::once(Text::new(label.clone(), (x0 + 0.01 * (x1 - x0), y), ("sans-serif", fs).into_font().color(&RGBColor(200, 0, 0)))))
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(x0, y), (x1, y)],
+                style,
+            )))
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                label.clone(),
+                (x0 + 0.01 * (x1 - x0), y),
+                ("sans-serif", fs).into_font().color(&RGBColor(200, 0, 0)),
+            )))
             .map_err(err)?;
     }
     if s.series.len() > 1 {
@@ -187,8 +215,19 @@ pub fn draw_lines<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &LineSpe
 
 /// A perceptually ordered blue-yellow-red ramp for t in [0, 1].
 pub fn ramp(t: f64) -> RGBColor {
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
-    let stops = [(49.0, 54.0, 149.0), (69.0, 117.0, 180.0), (171.0, 217.0, 233.0), (254.0, 224.0, 144.0), (244.0, 109.0, 67.0), (165.0, 0.0, 38.0)];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let stops = [
+        (49.0, 54.0, 149.0),
+        (69.0, 117.0, 180.0),
+        (171.0, 217.0, 233.0),
+        (254.0, 224.0, 144.0),
+        (244.0, 109.0, 67.0),
+        (165.0, 0.0, 38.0),
+    ];
     let f = t * (stops.len() - 1) as f64;
     let i = (f.floor() as usize).min(stops.len() - 2);
     let u = f - i as f64;
@@ -198,7 +237,10 @@ pub fn ramp(t: f64) -> RGBColor {
 }
 
 /// Draws a heatmap of z over (x, y) with level boundaries.
-pub fn draw_heatmap<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &HeatSpec<'_>) -> Result<Transform, String> {
+pub fn draw_heatmap<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &HeatSpec<'_>,
+) -> Result<Transform, String> {
     root.fill(&WHITE).map_err(err)?;
     let (nx, ny) = (s.x.len(), s.y.len());
     if nx == 0 || ny == 0 || s.z.len() != nx * ny {
@@ -222,7 +264,8 @@ pub fn draw_heatmap<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &HeatS
     let (y0, y1) = (ey[0], ey[ny]);
     let (z0, z1) = range(s.z.iter().copied()).ok_or("chart: no finite z values")?;
     let fs = (13.0 * k) as u32;
-    let (main, legend) = root.split_horizontally(root.dim_in_pixel().0.saturating_sub((70.0 * k) as u32));
+    let (main, legend) =
+        root.split_horizontally(root.dim_in_pixel().0.saturating_sub((70.0 * k) as u32));
     let mut chart = ChartBuilder::on(&main)
         .caption(s.title, ("sans-serif", (15.0 * k) as u32))
         .margin((8.0 * k) as u32)
@@ -250,14 +293,20 @@ pub fn draw_heatmap<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &HeatS
         .map_err(err)?;
     if let Some(mark) = s.mark {
         if mark.len() == nx * ny {
-            let dots = (0..ny).flat_map(|j| (0..nx).map(move |i| (i, j))).filter(|&(i, j)| mark[j * nx + i] != 0.0);
+            let dots = (0..ny)
+                .flat_map(|j| (0..nx).map(move |i| (i, j)))
+                .filter(|&(i, j)| mark[j * nx + i] != 0.0);
             chart
-                .draw_series(dots.map(|(i, j)| Circle::new((s.x[i], s.y[j]), (1.5 * k) as u32, BLACK.mix(0.55).filled())))
+                .draw_series(dots.map(|(i, j)| {
+                    Circle::new((s.x[i], s.y[j]), (1.5 * k) as u32, BLACK.mix(0.55).filled())
+                }))
                 .map_err(err)?;
         }
     }
     for (li, (level, label)) in s.levels.iter().enumerate() {
-        let style = ShapeStyle::from(&[BLACK, RGBColor(255, 255, 255), RGBColor(120, 0, 120)][li % 3]).stroke_width((2.0 * k) as u32);
+        let style =
+            ShapeStyle::from(&[BLACK, RGBColor(255, 255, 255), RGBColor(120, 0, 120)][li % 3])
+                .stroke_width((2.0 * k) as u32);
         let above = |i: usize, j: usize| s.z[j * nx + i] >= *level;
         let mut segs: Vec<Vec<(f64, f64)>> = Vec::new();
         for j in 0..ny {
@@ -270,11 +319,16 @@ pub fn draw_heatmap<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &HeatS
                 }
             }
         }
-        chart.draw_series(segs.into_iter().map(|p| PathElement::new(p, style))).map_err(err)?;
+        chart
+            .draw_series(segs.into_iter().map(|p| PathElement::new(p, style)))
+            .map_err(err)?;
         chart
             .draw_series(std::iter::once(Text::new(
                 label.clone(),
-                (x0 + 0.02 * (x1 - x0), y1 - (0.06 + 0.06 * li as f64) * (y1 - y0)),
+                (
+                    x0 + 0.02 * (x1 - x0),
+                    y1 - (0.06 + 0.06 * li as f64) * (y1 - y0),
+                ),
                 ("sans-serif", fs).into_font().color(&style.color),
             )))
             .map_err(err)?;
@@ -299,7 +353,10 @@ pub fn draw_heatmap<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &HeatS
     bar.draw_series((0..n).map(|i| {
         let a = z0 + (z1 - z0) * i as f64 / n as f64;
         let b = z0 + (z1 - z0) * (i + 1) as f64 / n as f64;
-        Rectangle::new([(0.0, a), (1.0, b)], ramp(i as f64 / (n - 1) as f64).filled())
+        Rectangle::new(
+            [(0.0, a), (1.0, b)],
+            ramp(i as f64 / (n - 1) as f64).filled(),
+        )
     }))
     .map_err(err)?;
     let (px, py) = chart.plotting_area().get_pixel_range();
@@ -329,12 +386,27 @@ mod tests {
             let root = SVGBackend::with_string(&mut svg, (640, 400)).into_drawing_area();
             draw_lines(
                 &root,
-                &LineSpec { title: "t", x_label: "x", y_label: "y", x: &x, series: vec![("a", &y)], log_y: false, hlines: vec![(1000.0, "alarm".into())], scale: 1.0 },
+                &LineSpec {
+                    title: "t",
+                    x_label: "x",
+                    y_label: "y",
+                    x: &x,
+                    series: vec![("a", &y)],
+                    log_y: false,
+                    hlines: vec![(1000.0, "alarm".into())],
+                    scale: 1.0,
+                },
             )
             .unwrap()
         };
-        assert!(svg.contains("<svg") && svg.contains("polyline"), "{}", &svg[..200.min(svg.len())]);
-        let (dx, dy) = tr.to_data(0.5 * (tr.px0 + tr.px1), 0.5 * (tr.py0 + tr.py1)).unwrap();
+        assert!(
+            svg.contains("<svg") && svg.contains("polyline"),
+            "{}",
+            &svg[..200.min(svg.len())]
+        );
+        let (dx, dy) = tr
+            .to_data(0.5 * (tr.px0 + tr.px1), 0.5 * (tr.py0 + tr.py1))
+            .unwrap();
         assert!((dx - 24.5).abs() < 1.0, "{dx}");
         assert!((dy - 0.5 * (tr.y0 + tr.y1)).abs() < 0.01 * tr.y1);
         assert!(tr.to_data(tr.px0 - 5.0, tr.py0).is_none());
@@ -348,10 +420,36 @@ mod tests {
         let mut svg = String::new();
         {
             let root = SVGBackend::with_string(&mut svg, (500, 300)).into_drawing_area();
-            draw_heatmap(&root, &HeatSpec { title: "h", x_label: "x", y_label: "y", z_label: "z", x: &x, y: &y, z: &z, levels: vec![(3.5, "alarm".into())], mark: Some(&[0.0, 1.0, 0.0, 0.0, 0.0, 0.0]), scale: 1.0 }).unwrap();
+            draw_heatmap(
+                &root,
+                &HeatSpec {
+                    title: "h",
+                    x_label: "x",
+                    y_label: "y",
+                    z_label: "z",
+                    x: &x,
+                    y: &y,
+                    z: &z,
+                    levels: vec![(3.5, "alarm".into())],
+                    mark: Some(&[0.0, 1.0, 0.0, 0.0, 0.0, 0.0]),
+                    scale: 1.0,
+                },
+            )
+            .unwrap();
         }
         assert!(svg.matches("<rect").count() >= 6);
-        let bad = HeatSpec { title: "h", x_label: "x", y_label: "y", z_label: "z", x: &x, y: &y, z: &z[..5], levels: vec![], mark: None, scale: 1.0 };
+        let bad = HeatSpec {
+            title: "h",
+            x_label: "x",
+            y_label: "y",
+            z_label: "z",
+            x: &x,
+            y: &y,
+            z: &z[..5],
+            levels: vec![],
+            mark: None,
+            scale: 1.0,
+        };
         let mut s2 = String::new();
         let root = SVGBackend::with_string(&mut s2, (100, 100)).into_drawing_area();
         assert!(draw_heatmap(&root, &bad).is_err());

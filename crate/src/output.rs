@@ -251,7 +251,12 @@ impl Output {
     pub fn to_text(&self) -> String {
         let sys = self.system;
         let mut s = format!("railimpact: {}\n", self.kind);
-        let w = self.scalars.iter().map(|v| v.label.len()).max().unwrap_or(0);
+        let w = self
+            .scalars
+            .iter()
+            .map(|v| v.label.len())
+            .max()
+            .unwrap_or(0);
         for v in &self.scalars {
             s.push_str(&format!(
                 "  {:w$}  {}\n",
@@ -340,7 +345,11 @@ impl Output {
         }
         for t in &self.tables {
             s.push_str(&format!("\n# {}\n", t.title));
-            let heads: Vec<String> = t.columns.iter().map(|c| csv_field(&c.heading(sys))).collect();
+            let heads: Vec<String> = t
+                .columns
+                .iter()
+                .map(|c| csv_field(&c.heading(sys)))
+                .collect();
             s.push_str(&heads.join(","));
             s.push('\n');
             for r in &t.rows {

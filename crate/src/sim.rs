@@ -169,7 +169,12 @@ impl PeakTracker {
 
     /// Updates from samples at θ = 1/K … 1 of a whole step, refining an interior maximum.
     #[inline]
-    fn update<const K: usize>(&mut self, step: &Step<N>, vals: &[f64; K], f: &impl Fn(f64, &[f64; N]) -> f64) {
+    fn update<const K: usize>(
+        &mut self,
+        step: &Step<N>,
+        vals: &[f64; K],
+        f: &impl Fn(f64, &[f64; N]) -> f64,
+    ) {
         let mut imax = 0;
         for j in 1..K {
             if vals[j] > vals[imax] {
@@ -183,7 +188,12 @@ impl PeakTracker {
         self.best = vals[imax];
         self.t_best = step.t0 + h * (imax + 1) as f64 / K as f64;
         if imax + 1 < K {
-            let (best, t) = golden(step, f, step.t0 + h * imax as f64 / K as f64, step.t0 + h * (imax + 2) as f64 / K as f64);
+            let (best, t) = golden(
+                step,
+                f,
+                step.t0 + h * imax as f64 / K as f64,
+                step.t0 + h * (imax + 2) as f64 / K as f64,
+            );
             if best > self.best {
                 self.best = best;
                 self.t_best = t;
@@ -214,7 +224,11 @@ impl PeakTracker {
         let mut imax = 0;
         for (j, v) in vals.iter_mut().enumerate() {
             let t = a + (b - a) * j as f64 / K as f64;
-            let y = if j == K && b == step.t1 { step.y1 } else { step.dense(t) };
+            let y = if j == K && b == step.t1 {
+                step.y1
+            } else {
+                step.dense(t)
+            };
             *v = f(t, &y);
         }
         for j in 1..=K {
@@ -241,7 +255,12 @@ impl PeakTracker {
 }
 
 /// Golden-section search for the maximum of `f` on the dense output in [x0, x1].
-fn golden(step: &Step<N>, f: &impl Fn(f64, &[f64; N]) -> f64, mut x0: f64, mut x1: f64) -> (f64, f64) {
+fn golden(
+    step: &Step<N>,
+    f: &impl Fn(f64, &[f64; N]) -> f64,
+    mut x0: f64,
+    mut x1: f64,
+) -> (f64, f64) {
     let g = 0.618_033_988_749_894_8;
     let mut c = x1 - g * (x1 - x0);
     let mut d = x0 + g * (x1 - x0);
@@ -271,11 +290,28 @@ fn golden(step: &Step<N>, f: &impl Fn(f64, &[f64; N]) -> f64, mut x0: f64, mut x
 
 /// Runs the model from static equilibrium at t = 0 to `t_end_s`. `gap_s` is the joint
 /// gap passage time (for P1/P2), if any.
-pub fn run(model: &FourDof, exc: &Excitation, t_end_s: f64, gap_s: Option<f64>, rs: &RunSettings) -> Result<(Summary, Option<History>)> {
+pub fn run(
+    model: &FourDof,
+    exc: &Excitation,
+    t_end_s: f64,
+    gap_s: Option<f64>,
+    rs: &RunSettings,
+) -> Result<(Summary, Option<History>)> {
     if !(t_end_s > 0.0 && t_end_s.is_finite()) {
-        return Err(Error::invalid("solver.duration", "the run must last a positive, finite time"));
+        return Err(Error::invalid(
+            "solver.duration",
+            "the run must last a positive, finite time",
+        ));
     }
     let sys = Impact { model, exc };
+    // keep explicit steps inside the stability region of the stiffest linearised mode
+    // (DP5 and RK4 reach |hλ| ≈ 3 on the imaginary axis), so an unexcited interval never
+    // lets round-off grow into the tolerance band
+    let mut set = rs.solver;
+    if model.omega_max > 0.0 {
+        set.h_max = set.h_max.min(2.0 / model.omega_max);
+    }
+    let rs = &RunSettings { solver: set, ..*rs };
     let y0 = [0.0; N];
     let e0 = model.energy(&y0, &exc.at(0.0));
     let fwz_of = |t: f64, y: &[f64; N]| model.forces(y, &exc.at(t)).fwz;
@@ -292,7 +328,11 @@ pub fn run(model: &FourDof, exc: &Excitation, t_end_s: f64, gap_s: Option<f64>, 
     let mut airborne_since: Option<f64> = None;
     let mut rec_t = Vec::new();
     let mut rec_f = Vec::new();
-    let mut hist = if rs.keep_history { Some(History::default()) } else { None };
+    let mut hist = if rs.keep_history {
+        Some(History::default())
+    } else {
+        None
+    };
     let mut next_rec = 0.0;
     let mut y_end = y0;
     let dt = rs.record_dt.max(1e-7);
@@ -359,7 +399,9 @@ pub fn run(model: &FourDof, exc: &Excitation, t_end_s: f64, gap_s: Option<f64>, 
     };
     let bps = exc.breakpoints(t_end_s, 4_000_000);
     let stats = match rs.method {
-        Method::Dopri5 => dopri5::integrate(&sys, 0.0, y0, t_end_s, &bps, &rs.solver, &mut observer)?,
+        Method::Dopri5 => {
+            dopri5::integrate(&sys, 0.0, y0, t_end_s, &bps, &rs.solver, &mut observer)?
+        }
         Method::Rk4 => rk4::integrate(&sys, 0.0, y0, t_end_s, &bps, &rs.solver, &mut observer)?,
     };
     if let Some(t0) = airborne_since {
@@ -377,7 +419,11 @@ pub fn run(model: &FourDof, exc: &Excitation, t_end_s: f64, gap_s: Option<f64>, 
     let pulse_s = pulse_width(&rec_t, &rec_f, pk_w.t_best, model.fst);
     let joint = match (gap_s, pk_p1, pk_p1r) {
         (Some(g), Some(p1), Some(p1r)) => {
-            let lo = if p1.t_best.is_finite() { p1.t_best + 2e-3 } else { g + 2e-3 };
+            let lo = if p1.t_best.is_finite() {
+                p1.t_best + 2e-3
+            } else {
+                g + 2e-3
+            };
             let hi = g + 30e-3;
             let filtered = match rs.p2_lowpass_hz {
                 Some(fc) => filtfilt_lowpass(&rec_f, dt, fc),
@@ -423,7 +469,7 @@ pub fn run(model: &FourDof, exc: &Excitation, t_end_s: f64, gap_s: Option<f64>, 
 fn window_max(t: &[f64], f: &[f64], lo: f64, hi: f64) -> (f64, f64) {
     let mut best = (f64::NAN, f64::NAN);
     for (ti, fi) in t.iter().zip(f) {
-        if *ti >= lo && *ti <= hi && !(*fi <= best.0) {
+        if *ti >= lo && *ti <= hi && (best.0.is_nan() || *fi > best.0) {
             best = (*fi, *ti);
         }
     }
@@ -455,7 +501,7 @@ fn pulse_width(t: &[f64], f: &[f64], t_peak: f64, fst: f64) -> f64 {
 /// Zero-phase low-pass: a 2nd-order Butterworth biquad (bilinear transform, prewarped)
 /// run forwards then backwards, each pass started in steady state at the end value.
 pub fn filtfilt_lowpass(x: &[f64], dt: f64, fc_hz: f64) -> Vec<f64> {
-    if x.len() < 3 || !(fc_hz > 0.0) || fc_hz * dt >= 0.5 {
+    if x.len() < 3 || fc_hz.is_nan() || fc_hz <= 0.0 || fc_hz * dt >= 0.5 {
         return x.to_vec();
     }
     let k = (std::f64::consts::PI * fc_hz * dt).tan();

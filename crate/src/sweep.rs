@@ -48,25 +48,58 @@ impl FlatSpec {
 }
 
 /// One flat impact.
-pub fn flat_impact(model: &FourDof, flat: &FlatSpec, speed_m_s: f64, post_s: f64, rs: &RunSettings) -> Result<Summary> {
+pub fn flat_impact(
+    model: &FourDof,
+    flat: &FlatSpec,
+    speed_m_s: f64,
+    post_s: f64,
+    rs: &RunSettings,
+) -> Result<Summary> {
     let exc = flat.excitation(speed_m_s);
     // peaks and contact loss need no recorded history
-    let rs = RunSettings { record: false, keep_history: false, ..*rs };
+    let rs = RunSettings {
+        record: false,
+        keep_history: false,
+        ..*rs
+    };
     sim::run(model, &exc, flat.duration(speed_m_s, post_s), None, &rs).map(|r| r.0)
 }
 
 /// One flat impact with the force history recorded (for the pulse width).
-pub fn flat_impact_recorded(model: &FourDof, flat: &FlatSpec, speed_m_s: f64, rs: &RunSettings) -> Result<Summary> {
+pub fn flat_impact_recorded(
+    model: &FourDof,
+    flat: &FlatSpec,
+    speed_m_s: f64,
+    rs: &RunSettings,
+) -> Result<Summary> {
     let exc = flat.excitation(speed_m_s);
-    let rs = RunSettings { record: true, ..*rs };
-    sim::run(model, &exc, flat.duration(speed_m_s, FLAT_POST_S), None, &rs).map(|r| r.0)
+    let rs = RunSettings {
+        record: true,
+        ..*rs
+    };
+    sim::run(
+        model,
+        &exc,
+        flat.duration(speed_m_s, FLAT_POST_S),
+        None,
+        &rs,
+    )
+    .map(|r| r.0)
 }
 
 /// One joint passage: from the start of the long dip to 40 ms after the gap.
-pub fn joint_passage(model: &FourDof, geom: &JointGeometry, speed_m_s: f64, rs: &RunSettings) -> Result<(Summary, Option<sim::History>)> {
+pub fn joint_passage(
+    model: &FourDof,
+    geom: &JointGeometry,
+    speed_m_s: f64,
+    rs: &RunSettings,
+) -> Result<(Summary, Option<sim::History>)> {
     let exc = Excitation {
         speed_m_s,
-        sources: vec![Source::Joint { geom: *geom, start_m: 0.0 }],
+        sources: vec![Source::Joint {
+            geom: *geom,
+            start_m: 0.0,
+        }],
     };
     let gap = geom.gap_m() / speed_m_s;
     sim::run(model, &exc, gap + 40e-3, Some(gap), rs)
@@ -94,7 +127,11 @@ pub fn flat_grid(
     let total = (lengths_m.len() * speeds_m_s.len()).max(1);
     let mut out = Vec::with_capacity(total);
     for &l in lengths_m {
-        let spec = FlatSpec { shape, length_m: l, radius_m };
+        let spec = FlatSpec {
+            shape,
+            length_m: l,
+            radius_m,
+        };
         for &v in speeds_m_s {
             let s = flat_impact(model, &spec, v, post_s, rs)?;
             out.push(Cell {
@@ -136,7 +173,11 @@ pub fn liftoff_speed(
     let n = n_scan.max(2);
     let mut prev = v_lo;
     if lifts(v_lo)? {
-        return Ok(Liftoff { length_m: flat.length_m, critical_m_s: Some(v_lo), resolution_m_s: 0.0 });
+        return Ok(Liftoff {
+            length_m: flat.length_m,
+            critical_m_s: Some(v_lo),
+            resolution_m_s: 0.0,
+        });
     }
     for i in 1..n {
         if !cancel() {
@@ -156,11 +197,19 @@ pub fn liftoff_speed(
                     a = m;
                 }
             }
-            return Ok(Liftoff { length_m: flat.length_m, critical_m_s: Some(0.5 * (a + b)), resolution_m_s: b - a });
+            return Ok(Liftoff {
+                length_m: flat.length_m,
+                critical_m_s: Some(0.5 * (a + b)),
+                resolution_m_s: b - a,
+            });
         }
         prev = v;
     }
-    Ok(Liftoff { length_m: flat.length_m, critical_m_s: None, resolution_m_s: (v_hi - v_lo) / (n - 1) as f64 })
+    Ok(Liftoff {
+        length_m: flat.length_m,
+        critical_m_s: None,
+        resolution_m_s: (v_hi - v_lo) / (n - 1) as f64,
+    })
 }
 
 /// Where a scanned function crosses a level: each bracket [a, b] refined by bisection
@@ -211,5 +260,7 @@ pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
     if n <= 1 {
         return vec![a];
     }
-    (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect()
+    (0..n)
+        .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
+        .collect()
 }

@@ -449,6 +449,13 @@ impl Quantity {
 /// Parses `"65 mph"`, `"25.8kip"`, `"1.2e-3 m"` or a bare number (SI) for `field`.
 pub fn parse_quantity(text: &str, quantity: Quantity, field: &str) -> Result<f64> {
     let s = text.trim();
+    let lower = s.trim_start_matches(['+', '-']).to_ascii_lowercase();
+    if lower.starts_with("nan") || lower.starts_with("inf") {
+        return Err(Error::NotFinite {
+            field: field.into(),
+            quantity,
+        });
+    }
     let split = number_prefix_len(s);
     if split == 0 {
         return Err(Error::invalid(
@@ -462,9 +469,10 @@ pub fn parse_quantity(text: &str, quantity: Quantity, field: &str) -> Result<f64
         ));
     }
     let (num, unit) = s.split_at(split);
-    let value: f64 = num.trim().parse().map_err(|_| {
-        Error::invalid(field, format!("'{}' is not a number", clip(num.trim())))
-    })?;
+    let value: f64 = num
+        .trim()
+        .parse()
+        .map_err(|_| Error::invalid(field, format!("'{}' is not a number", clip(num.trim()))))?;
     let unit = unit.trim();
     if !value.is_finite() {
         return Err(Error::NotFinite {
@@ -473,7 +481,11 @@ pub fn parse_quantity(text: &str, quantity: Quantity, field: &str) -> Result<f64
         });
     }
     // a bare number in a string is SI, like a bare JSON number
-    let factor = if unit.is_empty() { Some(1.0) } else { quantity.factor_of(unit) };
+    let factor = if unit.is_empty() {
+        Some(1.0)
+    } else {
+        quantity.factor_of(unit)
+    };
     match factor {
         Some(f) => Ok(value * f),
         None => {
@@ -636,7 +648,10 @@ mod tests {
             parse_quantity("1e-3 m", Quantity::Length, "l").unwrap(),
             1e-3
         ));
-        assert!(close(parse_quantity("2", Quantity::Length, "l").unwrap(), 2.0));
+        assert!(close(
+            parse_quantity("2", Quantity::Length, "l").unwrap(),
+            2.0
+        ));
     }
 
     #[test]
@@ -658,12 +673,8 @@ mod tests {
                 let u = q.display_unit(s);
                 assert!(q.factor_of(u).is_some(), "{q:?} {u}");
                 let x = 1234.5;
-                let round = parse_quantity(
-                    &format!("{} {}", to_display(x, q, s), u),
-                    q,
-                    "f",
-                )
-                .unwrap();
+                let round =
+                    parse_quantity(&format!("{} {}", to_display(x, q, s), u), q, "f").unwrap();
                 assert!((round - x).abs() < 1e-9 * x, "{q:?} {s:?}");
             }
         }

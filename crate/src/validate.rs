@@ -31,7 +31,15 @@ pub struct Row {
 
 impl Row {
     /// A row comparing `computed` with `report` (same unit) within `tolerance`.
-    pub fn new(id: &str, quantity: &str, report: f64, computed: f64, unit: &str, tolerance: f64, reading: &str) -> Self {
+    pub fn new(
+        id: &str,
+        quantity: &str,
+        report: f64,
+        computed: f64,
+        unit: &str,
+        tolerance: f64,
+        reading: &str,
+    ) -> Self {
         let ratio = computed / report;
         Row {
             id: id.into(),
@@ -55,7 +63,14 @@ impl Row {
     }
 
     /// A row computed by a calculation that failed: it fails, with the error as reading.
-    pub fn failed(id: &str, quantity: &str, report: f64, unit: &str, tolerance: f64, err: &crate::Error) -> Self {
+    pub fn failed(
+        id: &str,
+        quantity: &str,
+        report: f64,
+        unit: &str,
+        tolerance: f64,
+        err: &crate::Error,
+    ) -> Self {
         Row {
             id: id.into(),
             quantity: quantity.into(),
@@ -93,7 +108,16 @@ pub fn rows() -> Vec<Row> {
     rows
 }
 
-fn push_or_fail(rows: &mut Vec<Row>, id: &str, q: &str, report: f64, unit: &str, tol: f64, reading: &str, r: crate::Result<f64>) -> Option<Row> {
+fn push_or_fail(
+    rows: &mut Vec<Row>,
+    id: &str,
+    q: &str,
+    report: f64,
+    unit: &str,
+    tol: f64,
+    reading: &str,
+    r: crate::Result<f64>,
+) -> Option<Row> {
     match r {
         Ok(v) => {
             let row = Row::new(id, q, report, v, unit, tol, reading);
@@ -118,17 +142,58 @@ pub fn dynamic_rows(rows: &mut Vec<Row>) {
     let rs = RunSettings::default();
     // Joint No. 50, loaded hopper, 65 mph (Section 4.2, Fig 4-6)
     let joint_reading = "Table 4-2 joint column, Joint No. 50 (Eqs 29-35), 4-DOF model (Table 4-1 as in NOTES.md), P2 after a zero-phase 200 Hz low-pass";
-    let joint = FourDof::new(&presets::table4_2_joint(), true, V_EPS_DEFAULT)
-        .and_then(|m| sweep::joint_passage(&m, &presets::joint50(), 65.0 * MPH, &rs).map(|r| (m, r.0)));
+    let joint = FourDof::new(&presets::table4_2_joint(), true, V_EPS_DEFAULT).and_then(|m| {
+        sweep::joint_passage(&m, &presets::joint50(), 65.0 * MPH, &rs).map(|r| (m, r.0))
+    });
     match joint {
         Ok((m, s)) => {
             let gap = presets::joint50().gap_m() / (65.0 * MPH);
             if let Some(j) = s.joint {
-                rows.push(Row::new("joint50_p1", "Joint No. 50 P1 at 65 mph (Section 4.2)", 70.0, j.p1_n / kip, "kip", 0.08, joint_reading));
-                rows.push(Row::new("joint50_p2", "Joint No. 50 P2 at 65 mph, low-passed (Section 4.2)", 48.0, j.p2_n / kip, "kip", 0.08, joint_reading));
-                rows.push(Row::new("joint50_p1_tieplate", "Joint No. 50 P1 at the tie plate, 65 mph (Section 4.2)", 56.0, j.p1_tieplate_n / kip, "kip", 0.08, joint_reading));
-                rows.push(Row::new("joint50_p1_after_gap", "P1 time after the gap: 0.25-0.5 ms (Section 2.1)", 0.375, (j.t_p1_s - gap) * 1e3, "ms", 1.0 / 3.0, "passes anywhere in the report's 0.25-0.5 ms range"));
-                rows.push(Row::new("joint50_p2_after_p1", "P2 time after P1: 5-10 ms (Section 2.1)", 7.5, (j.t_p2_s - j.t_p1_s) * 1e3, "ms", 1.0 / 3.0, "passes anywhere in the report's 5-10 ms range"));
+                rows.push(Row::new(
+                    "joint50_p1",
+                    "Joint No. 50 P1 at 65 mph (Section 4.2)",
+                    70.0,
+                    j.p1_n / kip,
+                    "kip",
+                    0.08,
+                    joint_reading,
+                ));
+                rows.push(Row::new(
+                    "joint50_p2",
+                    "Joint No. 50 P2 at 65 mph, low-passed (Section 4.2)",
+                    48.0,
+                    j.p2_n / kip,
+                    "kip",
+                    0.08,
+                    joint_reading,
+                ));
+                rows.push(Row::new(
+                    "joint50_p1_tieplate",
+                    "Joint No. 50 P1 at the tie plate, 65 mph (Section 4.2)",
+                    56.0,
+                    j.p1_tieplate_n / kip,
+                    "kip",
+                    0.08,
+                    joint_reading,
+                ));
+                rows.push(Row::new(
+                    "joint50_p1_after_gap",
+                    "P1 time after the gap: 0.25-0.5 ms (Section 2.1)",
+                    0.375,
+                    (j.t_p1_s - gap) * 1e3,
+                    "ms",
+                    1.0 / 3.0,
+                    "passes anywhere in the report's 0.25-0.5 ms range",
+                ));
+                rows.push(Row::new(
+                    "joint50_p2_after_p1",
+                    "P2 time after P1: 5-10 ms (Section 2.1)",
+                    7.5,
+                    (j.t_p2_s - j.t_p1_s) * 1e3,
+                    "ms",
+                    1.0 / 3.0,
+                    "passes anywhere in the report's 5-10 ms range",
+                ));
             }
             // Fig 4-7: both rise monotonically with speed
             let speeds: Vec<f64> = (1..=8).map(|k| 10.0 * k as f64 * MPH).collect();
@@ -137,7 +202,10 @@ pub fn dynamic_rows(rows: &mut Vec<Row>) {
             for v in speeds {
                 match sweep::joint_passage(&m, &presets::joint50(), v, &rs) {
                     Ok((s, _)) => {
-                        let j = s.joint.map(|j| (j.p1_n, j.p2_n)).unwrap_or((f64::NAN, f64::NAN));
+                        let j = s
+                            .joint
+                            .map(|j| (j.p1_n, j.p2_n))
+                            .unwrap_or((f64::NAN, f64::NAN));
                         ok &= j.0 > last1 && j.1 > last2;
                         last1 = j.0;
                         last2 = j.1;
@@ -145,22 +213,71 @@ pub fn dynamic_rows(rows: &mut Vec<Row>) {
                     Err(_) => ok = false,
                 }
             }
-            rows.push(Row::new("joint50_monotonic_10_80mph", "P1 and P2 rise monotonically with speed, 10-80 mph (Fig 4-7): 1 = yes", 1.0, if ok { 1.0 } else { 0.0 }, "", 0.0, joint_reading));
+            rows.push(Row::new(
+                "joint50_monotonic_10_80mph",
+                "P1 and P2 rise monotonically with speed, 10-80 mph (Fig 4-7): 1 = yes",
+                1.0,
+                if ok { 1.0 } else { 0.0 },
+                "",
+                0.0,
+                joint_reading,
+            ));
         }
-        Err(e) => rows.push(Row::failed("joint50_p1", "Joint No. 50 P1", 70.0, "kip", 0.08, &e)),
+        Err(e) => rows.push(Row::failed(
+            "joint50_p1",
+            "Joint No. 50 P1",
+            70.0,
+            "kip",
+            0.08,
+            &e,
+        )),
     }
     // 1 in rounded flat, empty car, 55 mph (Section 4.3, Fig 4-9)
     let empty = presets::table4_2_flat_empty();
     let loaded = presets::table4_2_flat();
     let flat_reading = "empty car: FST = 8,000 lb, WCAR = 8·FST − 22,400 lb, other rows from the flat column (docs/MODEL.md); BR rounded flat depth L²/16R, R = 18 in";
     let r = empty.rwhl;
-    match FourDof::new(&empty, false, V_EPS_DEFAULT).and_then(|m| sweep::flat_impact_recorded(&m, &FlatSpec { shape: FlatShape::Rounded, length_m: INCH, radius_m: r }, 55.0 * MPH, &rs)) {
+    match FourDof::new(&empty, false, V_EPS_DEFAULT).and_then(|m| {
+        sweep::flat_impact_recorded(
+            &m,
+            &FlatSpec {
+                shape: FlatShape::Rounded,
+                length_m: INCH,
+                radius_m: r,
+            },
+            55.0 * MPH,
+            &rs,
+        )
+    }) {
         Ok(s) => {
-            rows.push(Row::new("flat1in_empty_55mph_peak", "1 in rounded flat, empty car, 55 mph: peak (Section 4.3)", 30.0, s.peak_fwz_n / kip, "kip", 0.10, flat_reading));
-            rows.push(Row::new("flat1in_empty_55mph_zero_load", "1 in flat, empty car, 55 mph: zero-load interval present (1 = yes)", 1.0, if s.has_zero_load() { 1.0 } else { 0.0 }, "", 0.0, flat_reading));
+            rows.push(Row::new(
+                "flat1in_empty_55mph_peak",
+                "1 in rounded flat, empty car, 55 mph: peak (Section 4.3)",
+                30.0,
+                s.peak_fwz_n / kip,
+                "kip",
+                0.10,
+                flat_reading,
+            ));
+            rows.push(Row::new(
+                "flat1in_empty_55mph_zero_load",
+                "1 in flat, empty car, 55 mph: zero-load interval present (1 = yes)",
+                1.0,
+                if s.has_zero_load() { 1.0 } else { 0.0 },
+                "",
+                0.0,
+                flat_reading,
+            ));
             rows.push(Row::new("flat1in_empty_55mph_pulse", "1 in flat, empty car, 55 mph: impact pulse \"about 1 ms\" (Section 4.3)", 1.0, s.pulse_s * 1e3, "ms", 0.5, "pulse = base width of the impact spike (from the preceding minimum, here the landing, to the first return to the static load); the report gives only \"about 1 millisecond\", so ±50 %"));
         }
-        Err(e) => rows.push(Row::failed("flat1in_empty_55mph_peak", "1 in flat peak", 30.0, "kip", 0.1, &e)),
+        Err(e) => rows.push(Row::failed(
+            "flat1in_empty_55mph_peak",
+            "1 in flat peak",
+            30.0,
+            "kip",
+            0.1,
+            &e,
+        )),
     }
     // zero-load speeds (Section 4.3 table)
     let cases = [
@@ -172,12 +289,32 @@ pub fn dynamic_rows(rows: &mut Vec<Row>) {
     ];
     for (id, l_in, is_loaded, report, may_miss) in cases {
         let t = if is_loaded { &loaded } else { &empty };
-        let q = format!("Zero-load speed, {l_in} in rounded flat, {} car (Section 4.3)", if is_loaded { "loaded" } else { "empty" });
+        let q = format!(
+            "Zero-load speed, {l_in} in rounded flat, {} car (Section 4.3)",
+            if is_loaded { "loaded" } else { "empty" }
+        );
         let res = FourDof::new(t, false, V_EPS_DEFAULT).and_then(|m| {
-            let spec = FlatSpec { shape: FlatShape::Rounded, length_m: l_in * INCH, radius_m: t.rwhl };
-            sweep::liftoff_speed(&m, &spec, 2.0 * MPH, 120.0 * MPH, 60, 0.05 * MPH, &rs, &mut || true)
+            let spec = FlatSpec {
+                shape: FlatShape::Rounded,
+                length_m: l_in * INCH,
+                radius_m: t.rwhl,
+            };
+            sweep::liftoff_speed(
+                &m,
+                &spec,
+                2.0 * MPH,
+                120.0 * MPH,
+                60,
+                0.05 * MPH,
+                &rs,
+                &mut || true,
+            )
         });
-        let v = res.and_then(|l| l.critical_m_s.map(|v| v / MPH).ok_or_else(|| crate::Error::invalid("speed_max", "no lift-off up to 120 mph")));
+        let v = res.and_then(|l| {
+            l.critical_m_s
+                .map(|v| v / MPH)
+                .ok_or_else(|| crate::Error::invalid("speed_max", "no lift-off up to 120 mph"))
+        });
         let reading = "lowest speed with a zero-load interval, scanned 2-120 mph then bisected to 0.05 mph; depth L²/16R with R = 18 in (the table's depth column used the 36 in diameter)";
         if let Some(row) = push_or_fail(rows, id, &q, report, "mph", 0.10, reading, v) {
             if may_miss && !row.pass {
@@ -201,8 +338,22 @@ fn jenkins_rows(rows: &mut Vec<Row>) {
     let inp = match nominal_joint_inputs() {
         Ok(i) => i,
         Err(e) => {
-            rows.push(Row::failed("jenkins_nominal_p1", "Jenkins P1", 58.0, "kip", 0.05, &e));
-            rows.push(Row::failed("jenkins_nominal_p2", "Jenkins P2", 38.0, "kip", 0.05, &e));
+            rows.push(Row::failed(
+                "jenkins_nominal_p1",
+                "Jenkins P1",
+                58.0,
+                "kip",
+                0.05,
+                &e,
+            ));
+            rows.push(Row::failed(
+                "jenkins_nominal_p2",
+                "Jenkins P2",
+                38.0,
+                "kip",
+                0.05,
+                &e,
+            ));
             return;
         }
     };
@@ -216,8 +367,23 @@ fn jenkins_rows(rows: &mut Vec<Row>) {
         Err(e) => rows.push(Row::failed("jenkins_nominal_p1", "Jenkins P1", 58.0, "kip", 0.05, &e)),
     }
     match jenkins::p2(&inp) {
-        Ok(p) => rows.push(Row::new("jenkins_nominal_p2", "Jenkins P2, nominal dipped joint (Eq 5)", 38.0, p.force_n / kip, "kip", 0.05, reading)),
-        Err(e) => rows.push(Row::failed("jenkins_nominal_p2", "Jenkins P2", 38.0, "kip", 0.05, &e)),
+        Ok(p) => rows.push(Row::new(
+            "jenkins_nominal_p2",
+            "Jenkins P2, nominal dipped joint (Eq 5)",
+            38.0,
+            p.force_n / kip,
+            "kip",
+            0.05,
+            reading,
+        )),
+        Err(e) => rows.push(Row::failed(
+            "jenkins_nominal_p2",
+            "Jenkins P2",
+            38.0,
+            "kip",
+            0.05,
+            &e,
+        )),
     }
 }
 
@@ -264,18 +430,53 @@ pub fn round_sig(x: f64, sig: i32) -> f64 {
 }
 
 fn table42_rows(rows: &mut Vec<Row>) {
-    let cols = [("joint", presets::table4_2_joint()), ("flat", presets::table4_2_flat())];
+    let cols = [
+        ("joint", presets::table4_2_joint()),
+        ("flat", presets::table4_2_flat()),
+    ];
     let reading = "K_H = KEH/FST^(1/3), K_r = KRR/FST^(1/2) (asterisked rows are tangents at the static load); DELZH = 1.5·FST^(2/3)/K_H, DELZR = 2·FST^½/K_r, DELZT = FST/KTT, KTR = (1/KRR + 1/KTT)^-1";
     for ((name, t), printed) in cols.iter().zip(TABLE42_PRINTED_DERIVED) {
         let d = t.derived();
         let items = [
-            ("delzr", "DELZR rail deflection", printed.0, d.delzr / INCH, "in"),
-            ("delzt", "DELZT tie/ballast deflection", printed.1, d.delzt / INCH, "in"),
-            ("delzh", "DELZH wheel/rail contact approach", printed.2, d.delzh / INCH, "in"),
-            ("ktr", "KTR track overall stiffness", printed.3, d.ktr / LB_PER_IN, "lb/in"),
+            (
+                "delzr",
+                "DELZR rail deflection",
+                printed.0,
+                d.delzr / INCH,
+                "in",
+            ),
+            (
+                "delzt",
+                "DELZT tie/ballast deflection",
+                printed.1,
+                d.delzt / INCH,
+                "in",
+            ),
+            (
+                "delzh",
+                "DELZH wheel/rail contact approach",
+                printed.2,
+                d.delzh / INCH,
+                "in",
+            ),
+            (
+                "ktr",
+                "KTR track overall stiffness",
+                printed.3,
+                d.ktr / LB_PER_IN,
+                "lb/in",
+            ),
         ];
         for (id, q, rep, comp, unit) in items {
-            rows.push(Row::new(&format!("table4_2_{name}_{id}"), &format!("{q}, {name} column (Table 4-2)"), rep, comp, unit, 0.001, reading));
+            rows.push(Row::new(
+                &format!("table4_2_{name}_{id}"),
+                &format!("{q}, {name} column (Table 4-2)"),
+                rep,
+                comp,
+                unit,
+                0.001,
+                reading,
+            ));
         }
     }
 }

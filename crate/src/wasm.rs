@@ -52,7 +52,11 @@ fn output_to_js(out: &Output) -> JsValue {
         let so = Object::new();
         set(&so, "title", &JsValue::from_str(&s.title));
         set(&so, "log_y", &JsValue::from_bool(s.log_y));
-        set(&so, &format!("{}{}", s.x.key, suffix(s.x.quantity)), &f64s(&s.x_data));
+        set(
+            &so,
+            &format!("{}{}", s.x.key, suffix(s.x.quantity)),
+            &f64s(&s.x_data),
+        );
         let ycols = Array::new();
         for (c, d) in &s.y {
             set(&so, &format!("{}{}", c.key, suffix(c.quantity)), &f64s(d));
@@ -68,9 +72,21 @@ fn output_to_js(out: &Output) -> JsValue {
         set(&go, "title", &JsValue::from_str(&g.title));
         set(&go, "nx", &JsValue::from_f64(g.x_data.len() as f64));
         set(&go, "ny", &JsValue::from_f64(g.y_data.len() as f64));
-        set(&go, &format!("{}{}", g.x.key, suffix(g.x.quantity)), &f64s(&g.x_data));
-        set(&go, &format!("{}{}", g.y.key, suffix(g.y.quantity)), &f64s(&g.y_data));
-        set(&go, &format!("{}{}", g.z.key, suffix(g.z.quantity)), &f64s(&g.z_data));
+        set(
+            &go,
+            &format!("{}{}", g.x.key, suffix(g.x.quantity)),
+            &f64s(&g.x_data),
+        );
+        set(
+            &go,
+            &format!("{}{}", g.y.key, suffix(g.y.quantity)),
+            &f64s(&g.y_data),
+        );
+        set(
+            &go,
+            &format!("{}{}", g.z.key, suffix(g.z.quantity)),
+            &f64s(&g.z_data),
+        );
         set(&go, "x", &column_meta(&g.x));
         set(&go, "y", &column_meta(&g.y));
         set(&go, "z", &column_meta(&g.z));
@@ -102,7 +118,9 @@ fn column_meta(c: &Column) -> JsValue {
 fn set(o: &JsValue, k: &str, v: &JsValue) {
     // Reflect::set only fails on frozen objects or non-objects; ours are fresh objects
     if Reflect::set(o, &JsValue::from_str(k), v).is_err() {
-        web_sys::console::warn_1(&JsValue::from_str("railimpact: could not set a result field"));
+        web_sys::console::warn_1(&JsValue::from_str(
+            "railimpact: could not set a result field",
+        ));
     }
 }
 
@@ -122,7 +140,10 @@ pub fn run_scenario(text: &str) -> Result<JsValue, JsValue> {
 /// Runs a scenario with a progress callback `(fraction) => boolean`; returning false
 /// cancels the run (it then rejects with field "" and message "cancelled").
 #[wasm_bindgen(js_name = runScenarioWithProgress)]
-pub fn run_scenario_with_progress(text: &str, progress: &js_sys::Function) -> Result<JsValue, JsValue> {
+pub fn run_scenario_with_progress(
+    text: &str,
+    progress: &js_sys::Function,
+) -> Result<JsValue, JsValue> {
     let doc = crate::scenario::parse_text(text).map_err(|e| errors_to_js(&e))?;
     let mut cb = |f: f64| {
         progress
@@ -161,24 +182,41 @@ pub fn scenario_kinds() -> JsValue {
 /// Display unit and factor (SI per display unit) of a quantity name such as "force".
 #[wasm_bindgen(js_name = unitOf)]
 pub fn unit_of(quantity: &str, system: &str) -> Result<JsValue, JsValue> {
-    let q: Quantity = serde_json::from_value(serde_json::Value::String(quantity.into()))
-        .map_err(|_| errors_to_js(&Error::invalid("quantity", format!("unknown quantity '{quantity}'"))))?;
+    let q: Quantity =
+        serde_json::from_value(serde_json::Value::String(quantity.into())).map_err(|_| {
+            errors_to_js(&Error::invalid(
+                "quantity",
+                format!("unknown quantity '{quantity}'"),
+            ))
+        })?;
     let sys = System::parse(system, "units").map_err(|e| errors_to_js(&e))?;
-    Ok(to_js(&serde_json::json!({ "unit": q.display_unit(sys), "factor": q.display_factor(sys), "units": q.unit_list() })))
+    Ok(to_js(
+        &serde_json::json!({ "unit": q.display_unit(sys), "factor": q.display_factor(sys), "units": q.unit_list() }),
+    ))
 }
 
 /// Parses a value typed by a user (`"65 mph"`, or a bare number in `system`'s display
 /// unit) to SI. Rejects with `{ field, message }` naming `field`.
 #[wasm_bindgen(js_name = parseInput)]
 pub fn parse_input(text: &str, quantity: &str, system: &str, field: &str) -> Result<f64, JsValue> {
-    let q: Quantity = serde_json::from_value(serde_json::Value::String(quantity.into()))
-        .map_err(|_| errors_to_js(&Error::invalid(field, format!("unknown quantity '{quantity}'"))))?;
+    let q: Quantity =
+        serde_json::from_value(serde_json::Value::String(quantity.into())).map_err(|_| {
+            errors_to_js(&Error::invalid(
+                field,
+                format!("unknown quantity '{quantity}'"),
+            ))
+        })?;
     let sys = System::parse(system, "units").map_err(|e| errors_to_js(&e))?;
     let t = text.trim();
     let bare = t.parse::<f64>().ok();
     let v = match bare {
         Some(x) if x.is_finite() => x * q.display_factor(sys),
-        Some(_) => return Err(errors_to_js(&Error::NotFinite { field: field.into(), quantity: q })),
+        Some(_) => {
+            return Err(errors_to_js(&Error::NotFinite {
+                field: field.into(),
+                quantity: q,
+            }))
+        }
         None => crate::units::parse_quantity(t, q, field).map_err(|e| errors_to_js(&e))?,
     };
     Ok(v)
@@ -244,20 +282,32 @@ fn js_err(msg: String) -> JsValue {
 /// Draws a line chart on `canvas` (values already in display units). `ys` is an array
 /// of `Float64Array`, one per label.
 #[wasm_bindgen(js_name = drawLines)]
-pub fn draw_lines(canvas: web_sys::HtmlCanvasElement, spec: JsValue, x: &[f64], ys: Array) -> Result<Chart, JsValue> {
-    let spec: LineSpecJs = serde_wasm_bindgen::from_value(spec).map_err(|e| js_err(e.to_string()))?;
+pub fn draw_lines(
+    canvas: web_sys::HtmlCanvasElement,
+    spec: JsValue,
+    x: &[f64],
+    ys: Array,
+) -> Result<Chart, JsValue> {
+    let spec: LineSpecJs =
+        serde_wasm_bindgen::from_value(spec).map_err(|e| js_err(e.to_string()))?;
     let data: Vec<Vec<f64>> = ys.iter().map(|v| Float64Array::from(v).to_vec()).collect();
     if data.iter().any(|d| d.len() != x.len()) || data.len() != spec.labels.len() {
         return Err(js_err("series lengths do not match".into()));
     }
-    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| js_err("no 2-D context on the canvas".into()))?;
+    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
+        .ok_or_else(|| js_err("no 2-D context on the canvas".into()))?;
     let root = plotters::prelude::IntoDrawingArea::into_drawing_area(backend);
     let line = crate::chart::LineSpec {
         title: &spec.title,
         x_label: &spec.x_label,
         y_label: &spec.y_label,
         x,
-        series: spec.labels.iter().map(String::as_str).zip(data.iter().map(Vec::as_slice)).collect(),
+        series: spec
+            .labels
+            .iter()
+            .map(String::as_str)
+            .zip(data.iter().map(Vec::as_slice))
+            .collect(),
         log_y: spec.log_y,
         hlines: spec.hlines,
         scale: spec.scale,
@@ -269,9 +319,18 @@ pub fn draw_lines(canvas: web_sys::HtmlCanvasElement, spec: JsValue, x: &[f64], 
 
 /// Draws a heatmap on `canvas` (values in display units); `mark` flags cells (zero load).
 #[wasm_bindgen(js_name = drawHeatmap)]
-pub fn draw_heatmap(canvas: web_sys::HtmlCanvasElement, spec: JsValue, x: &[f64], y: &[f64], z: &[f64], mark: Option<Vec<f64>>) -> Result<Chart, JsValue> {
-    let spec: HeatSpecJs = serde_wasm_bindgen::from_value(spec).map_err(|e| js_err(e.to_string()))?;
-    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| js_err("no 2-D context on the canvas".into()))?;
+pub fn draw_heatmap(
+    canvas: web_sys::HtmlCanvasElement,
+    spec: JsValue,
+    x: &[f64],
+    y: &[f64],
+    z: &[f64],
+    mark: Option<Vec<f64>>,
+) -> Result<Chart, JsValue> {
+    let spec: HeatSpecJs =
+        serde_wasm_bindgen::from_value(spec).map_err(|e| js_err(e.to_string()))?;
+    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas)
+        .ok_or_else(|| js_err("no 2-D context on the canvas".into()))?;
     let root = plotters::prelude::IntoDrawingArea::into_drawing_area(backend);
     let heat = crate::chart::HeatSpec {
         title: &spec.title,

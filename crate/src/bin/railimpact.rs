@@ -69,7 +69,10 @@ fn cmd_run(args: &[String]) -> ExitCode {
     };
     let text = if file == "-" {
         let mut s = String::new();
-        if let Err(e) = std::io::stdin().take(scenario::MAX_BYTES as u64 + 1).read_to_string(&mut s) {
+        if let Err(e) = std::io::stdin()
+            .take(scenario::MAX_BYTES as u64 + 1)
+            .read_to_string(&mut s)
+        {
             eprintln!("railimpact: cannot read standard input: {e}");
             return ExitCode::from(2);
         }
@@ -133,8 +136,8 @@ fn cmd_validate(args: &[String]) -> ExitCode {
         }
     } else {
         println!(
-            "{:<40} {:>12} {:>12} {:>8} {:>7} {:>6}  {}",
-            "id", "report", "computed", "unit", "ratio", "pass", "reading"
+            "{:<40} {:>12} {:>12} {:>8} {:>7} {:>6}  reading",
+            "id", "report", "computed", "unit", "ratio", "pass"
         );
         for r in &rows {
             println!(
@@ -144,7 +147,13 @@ fn cmd_validate(args: &[String]) -> ExitCode {
                 fmt(r.computed_value),
                 r.unit,
                 r.ratio,
-                if r.pass { "yes" } else if r.expected_miss { "miss*" } else { "NO" },
+                if r.pass {
+                    "yes"
+                } else if r.expected_miss {
+                    "miss*"
+                } else {
+                    "NO"
+                },
                 r.reading
             );
         }
@@ -181,6 +190,17 @@ fn cmd_bench(args: &[String]) -> ExitCode {
             other => return usage_error(&format!("bench: unexpected argument '{other}'")),
         }
     }
+    run_bench(json, quick)
+}
+
+#[cfg(target_arch = "wasm32")]
+fn run_bench(_json: bool, _quick: bool) -> ExitCode {
+    eprintln!("railimpact: bench runs natively; the browser benchmark is in tests/e2e");
+    ExitCode::from(2)
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn run_bench(json: bool, quick: bool) -> ExitCode {
     match railimpact::bench::run(quick) {
         Ok(report) => {
             if json {

@@ -136,7 +136,14 @@ mod tests {
     #[test]
     fn slopes_are_derivatives() {
         let j = joint50();
-        for x in [0.3, 2.0, j.gap_m() - 0.2, j.gap_m() - 0.01, j.gap_m() + 0.3, 5.5] {
+        for x in [
+            0.3,
+            2.0,
+            j.gap_m() - 0.2,
+            j.gap_m() - 0.01,
+            j.gap_m() + 0.3,
+            5.5,
+        ] {
             let h = 1e-6;
             let num = (j.at(x + h).ez_m - j.at(x - h).ez_m) / (2.0 * h);
             assert!((num - j.at(x).slope).abs() < 1e-7, "x={x}");

@@ -14,7 +14,13 @@ pub fn head_bending_speed(omega_rad_s: f64, e_pa: f64, h_m: f64, density_kg_m3: 
 
 /// Eq 15: bending-wave speed of the whole rail of second moment `i_m4` and area
 /// `a_m2`: c_b = [ω² E I / (ρ A)]^(1/4), m/s.
-pub fn rail_bending_speed(omega_rad_s: f64, e_pa: f64, i_m4: f64, a_m2: f64, density_kg_m3: f64) -> f64 {
+pub fn rail_bending_speed(
+    omega_rad_s: f64,
+    e_pa: f64,
+    i_m4: f64,
+    a_m2: f64,
+    density_kg_m3: f64,
+) -> f64 {
     (omega_rad_s * omega_rad_s * e_pa * i_m4 / (density_kg_m3 * a_m2)).powf(0.25)
 }
 

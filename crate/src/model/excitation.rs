@@ -48,7 +48,9 @@ pub struct Excitation {
 impl Excitation {
     /// Whether any source is a joint (selects the joint's suspension geometry ρ, R_c).
     pub fn has_joint(&self) -> bool {
-        self.sources.iter().any(|s| matches!(s, Source::Joint { .. }))
+        self.sources
+            .iter()
+            .any(|s| matches!(s, Source::Joint { .. }))
     }
 
     /// The excitation at time `t` (s).

@@ -61,6 +61,8 @@ pub struct FourDof {
     pub dzr: f64,
     /// Static tie/ballast deflection ΔZ_t (row 17), m.
     pub dzt: f64,
+    /// Highest linearised natural angular frequency, rad/s (bounds explicit steps).
+    pub omega_max: f64,
 }
 
 /// Default snubber regularisation speed, m/s (0.1 in/s, NOTES.md).
@@ -88,24 +90,55 @@ impl FourDof {
             cr_ext: t.cr_extension_ratio,
             kt: t.ktt,
             ct: t.ct,
-            rc: if joint { (1.0 + t.lba / t.gauge) / 4.0 } else { 0.5 },
+            rc: if joint {
+                (1.0 + t.lba / t.gauge) / 4.0
+            } else {
+                0.5
+            },
             rho: if joint { 2.0 } else { 1.0 },
             fst: t.fst,
             dzh: hertz::static_approach(t.fst, kh),
             dzr: 2.0 * t.fst.sqrt() / kr,
             dzt: t.fst / t.ktt,
+            omega_max: 0.0,
         };
+        let mut m = m;
+        m.omega_max = crate::model::modes::modes(&m)
+            .iter()
+            .map(|md| md.frequency_hz * std::f64::consts::TAU)
+            .fold(0.0, f64::max);
         m.check()?;
         Ok(m)
     }
 
     fn check(&self) -> Result<()> {
         let all = [
-            self.mc, self.ma, self.mr, self.mt, self.kz, self.fsnub, self.v_eps, self.kh, self.ch, self.kr,
-            self.cr, self.cr_ext, self.kt, self.ct, self.rc, self.rho, self.fst, self.dzh, self.dzr, self.dzt,
+            self.mc,
+            self.ma,
+            self.mr,
+            self.mt,
+            self.kz,
+            self.fsnub,
+            self.v_eps,
+            self.kh,
+            self.ch,
+            self.kr,
+            self.cr,
+            self.cr_ext,
+            self.kt,
+            self.ct,
+            self.rc,
+            self.rho,
+            self.fst,
+            self.dzh,
+            self.dzr,
+            self.dzt,
         ];
         if all.iter().any(|v| !v.is_finite()) {
-            return Err(Error::invalid("vehicle_track", "the parameters give a non-finite model constant"));
+            return Err(Error::invalid(
+                "vehicle_track",
+                "the parameters give a non-finite model constant",
+            ));
         }
         if self.v_eps <= 0.0 {
             return Err(Error::invalid("solver.snub_v_eps", "must be positive"));
@@ -149,7 +182,11 @@ impl FourDof {
         } else {
             0.0
         };
-        let c = if dztrd > 0.0 { self.cr } else { self.cr * self.cr_ext };
+        let c = if dztrd > 0.0 {
+            self.cr
+        } else {
+            self.cr * self.cr_ext
+        };
         let ftr_raw = if dztr > 0.0 { fr + c * dztrd } else { dztr };
         let ftr = ftr_raw.max(0.0);
         // rows 16-17: linear tie/ballast
@@ -190,7 +227,11 @@ impl FourDof {
         };
         let dztr = zt - zr + self.dzr;
         let kj = self.kr * e.kfac;
-        let ur = if dztr > 0.0 { kj * kj * dztr.powi(3) / 12.0 } else { 0.0 };
+        let ur = if dztr > 0.0 {
+            kj * kj * dztr.powi(3) / 12.0
+        } else {
+            0.0
+        };
         let db = self.dzt - zt;
         ke + 0.5 * self.kz * s * s + uh + ur + 0.5 * self.kt * db * db + self.fst * za
     }
@@ -305,10 +346,20 @@ mod tests {
 
     #[test]
     fn static_state_is_an_exact_equilibrium() {
-        for (t, joint) in [(presets::table4_2_joint(), true), (presets::table4_2_flat(), false), (presets::table4_2_flat_empty(), false)] {
+        for (t, joint) in [
+            (presets::table4_2_joint(), true),
+            (presets::table4_2_flat(), false),
+            (presets::table4_2_flat_empty(), false),
+        ] {
             let m = FourDof::new(&t, joint, V_EPS_DEFAULT).unwrap();
-            let exc = Excitation { speed_m_s: 20.0, sources: vec![] };
-            let sys = Impact { model: &m, exc: &exc };
+            let exc = Excitation {
+                speed_m_s: 20.0,
+                sources: vec![],
+            };
+            let sys = Impact {
+                model: &m,
+                exc: &exc,
+            };
             let d = sys.rhs(0.0, &[0.0; N]);
             for (i, a) in d.iter().take(8).enumerate() {
                 // accelerations relative to g: round-off only

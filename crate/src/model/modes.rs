@@ -53,7 +53,10 @@ pub fn modes(m: &FourDof) -> Vec<Mode> {
         .map(|j| {
             let v = inv_sqrt * vecs.col(j);
             let arr = v.to_array();
-            let big = arr.iter().copied().fold(0.0_f64, |acc, x| if x.abs() > acc.abs() { x } else { acc });
+            let big = arr
+                .iter()
+                .copied()
+                .fold(0.0_f64, |acc, x| if x.abs() > acc.abs() { x } else { acc });
             let shape = arr.map(|x| if big != 0.0 { x / big } else { x });
             Mode {
                 frequency_hz: vals[j].max(0.0).sqrt() / std::f64::consts::TAU,

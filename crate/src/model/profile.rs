@@ -36,15 +36,23 @@ impl Profile {
     /// Builds a profile from points (x m, y m). A periodic profile covers [x0, x0 + period)
     /// and wraps; a non-periodic one holds its end values outside the table.
     /// `field` names the input for errors.
-    pub fn new(points: &[(f64, f64)], interp: Interp, period: Option<f64>, field: &str) -> Result<Profile> {
+    pub fn new(
+        points: &[(f64, f64)],
+        interp: Interp,
+        period: Option<f64>,
+        field: &str,
+    ) -> Result<Profile> {
         if points.len() < MIN_POINTS || points.len() > MAX_POINTS {
             return Err(Error::invalid(
                 field,
-                format!("a profile needs {MIN_POINTS} to {MAX_POINTS} points; found {}", points.len()),
+                format!(
+                    "a profile needs {MIN_POINTS} to {MAX_POINTS} points; found {}",
+                    points.len()
+                ),
             ));
         }
         for (i, w) in points.windows(2).enumerate() {
-            if !(w[1].0 > w[0].0) {
+            if w[1].0.partial_cmp(&w[0].0) != Some(std::cmp::Ordering::Greater) {
                 return Err(Error::invalid(
                     format!("{field}[{}]", i + 1),
                     format!(
@@ -80,7 +88,14 @@ impl Profile {
             Interp::Linear => Vec::new(),
             Interp::Spline => spline_second_derivatives(&xs, &ys, period.is_some()),
         };
-        Ok(Profile { xs, ys, m2, interp, period, x0 })
+        Ok(Profile {
+            xs,
+            ys,
+            m2,
+            interp,
+            period,
+            x0,
+        })
     }
 
     /// Number of knots (after closing a periodic profile).
@@ -140,8 +155,10 @@ impl Profile {
                 let (ma, mb) = (self.m2[i], self.m2[i + 1]);
                 let a = (xb - x) / h;
                 let b = (x - xa) / h;
-                let y = a * ya + b * yb + ((a * a * a - a) * ma + (b * b * b - b) * mb) * h * h / 6.0;
-                let dy = (yb - ya) / h - (3.0 * a * a - 1.0) / 6.0 * h * ma + (3.0 * b * b - 1.0) / 6.0 * h * mb;
+                let y =
+                    a * ya + b * yb + ((a * a * a - a) * ma + (b * b * b - b) * mb) * h * h / 6.0;
+                let dy = (yb - ya) / h - (3.0 * a * a - 1.0) / 6.0 * h * ma
+                    + (3.0 * b * b - 1.0) / 6.0 * h * mb;
                 (y, dy)
             }
         }
@@ -263,7 +280,13 @@ mod tests {
 
     #[test]
     fn rejects_unsorted_and_duplicates() {
-        let e = Profile::new(&[(0.0, 0.0), (0.1, 0.0), (0.1, 1e-4)], Interp::Linear, None, "inputs.profile").unwrap_err();
+        let e = Profile::new(
+            &[(0.0, 0.0), (0.1, 0.0), (0.1, 1e-4)],
+            Interp::Linear,
+            None,
+            "inputs.profile",
+        )
+        .unwrap_err();
         assert_eq!(e.field(), "inputs.profile[2]");
         assert!(Profile::new(&[(0.0, 0.0)], Interp::Linear, None, "p").is_err());
     }

@@ -20,16 +20,41 @@ pub fn mass_of_weight(w_n: f64) -> f64 {
 
 pub(super) fn hertz(mut o: Obj<'_>, sys: System) -> Result<Output> {
     let load = o.q_or("load", Q::Force, FORCE, 25_800.0 * LBF)?;
-    let r1 = o.q_or("wheel_radius", Q::Length, Range::new(1e-3, 10.0), 18.0 * INCH)?;
-    let r2 = o.q_or("rail_crown_radius", Q::Length, Range::new(1e-3, 100.0), 10.0 * INCH)?;
-    let e1 = o.q_or("wheel_modulus", Q::Pressure, Range::new(1e6, 1e13), 30e6 * PSI)?;
-    let e2 = o.q_or("rail_modulus", Q::Pressure, Range::new(1e6, 1e13), 30e6 * PSI)?;
+    let r1 = o.q_or(
+        "wheel_radius",
+        Q::Length,
+        Range::new(1e-3, 10.0),
+        18.0 * INCH,
+    )?;
+    let r2 = o.q_or(
+        "rail_crown_radius",
+        Q::Length,
+        Range::new(1e-3, 100.0),
+        10.0 * INCH,
+    )?;
+    let e1 = o.q_or(
+        "wheel_modulus",
+        Q::Pressure,
+        Range::new(1e6, 1e13),
+        30e6 * PSI,
+    )?;
+    let e2 = o.q_or(
+        "rail_modulus",
+        Q::Pressure,
+        Range::new(1e6, 1e13),
+        30e6 * PSI,
+    )?;
     o.finish()?;
     let d = hertz::deflection(load, r1, r2, e1, e2);
     let c1t = hertz::c1_tangent(r1, r2, e1, e2);
     let mut out = Output::new("hertz", sys);
     out.scalar("deflection", "Approach δ (Eq 2)", Q::Length, d);
-    out.scalar("secant_stiffness", "Secant stiffness P/δ (Eq 3)", Q::Stiffness, load / d);
+    out.scalar(
+        "secant_stiffness",
+        "Secant stiffness P/δ (Eq 3)",
+        Q::Stiffness,
+        load / d,
+    );
     out.scalar(
         "tangent_stiffness",
         "Tangent stiffness dP/dδ (Eq 4)",
@@ -48,11 +73,19 @@ pub(super) fn hertz(mut o: Obj<'_>, sys: System) -> Result<Output> {
         Q::Dimensionless,
         hertz::c1_to_us(c1t / 1.5),
     );
-    out.scalar("c1_tangent_si", "C1, tangent, N/m per N^(1/3)", Q::Dimensionless, c1t);
+    out.scalar(
+        "c1_tangent_si",
+        "C1, tangent, N/m per N^(1/3)",
+        Q::Dimensionless,
+        c1t,
+    );
     out.reading("Eq 4's C1 ≈ 3e5 is a tangent stiffness coefficient (dP/dδ); the secant P/δ of Eq 3 is 2/3 of it");
     let n = 60;
     let xs: Vec<f64> = (0..=n).map(|i| 2.0 * load * i as f64 / n as f64).collect();
-    let ds: Vec<f64> = xs.iter().map(|&p| hertz::deflection(p, r1, r2, e1, e2)).collect();
+    let ds: Vec<f64> = xs
+        .iter()
+        .map(|&p| hertz::deflection(p, r1, r2, e1, e2))
+        .collect();
     out.series.push(Series {
         key: "load_deflection".into(),
         title: "Hertz load-deflection (Eq 2)".into(),
@@ -87,8 +120,17 @@ pub fn jenkins_inputs(o: &mut Obj<'_>) -> Result<(jenkins::JointInputs, Vec<Stri
         }
         None => {
             let h = o.q_or("dip_depth", Q::Length, Range::new(1e-6, 0.5), j.long_dip_m)?;
-            let l = o.q_or("dip_length", Q::Length, Range::new(0.01, 200.0), j.track_span_m())?;
-            let conv = match o.choice("angle_convention", &["cusped_span", "british_rail"], "cusped_span")? {
+            let l = o.q_or(
+                "dip_length",
+                Q::Length,
+                Range::new(0.01, 200.0),
+                j.track_span_m(),
+            )?;
+            let conv = match o.choice(
+                "angle_convention",
+                &["cusped_span", "british_rail"],
+                "cusped_span",
+            )? {
                 "british_rail" => {
                     readings.push("angle from British Rail's α = 2πh/d (2α = 4πh/d)".into());
                     jenkins::AngleConvention::BritishRail
@@ -106,13 +148,22 @@ pub fn jenkins_inputs(o: &mut Obj<'_>) -> Result<(jenkins::JointInputs, Vec<Stri
     let mt = o.q_or("track_mass", Q::Mass, MASS, mass_of_weight(t.wrt + t.wtb))?;
     let kc = o.q_or("contact_stiffness", Q::Stiffness, STIFF, t.keh)?;
     let kc_ref = o.q_or("contact_ref_load", Q::Force, FORCE, t.fref)?;
-    let contact = match o.choice("contact_stiffness_reading", &["tangent", "secant"], "tangent")? {
+    let contact = match o.choice(
+        "contact_stiffness_reading",
+        &["tangent", "secant"],
+        "tangent",
+    )? {
         "secant" => jenkins::ContactStiffness::Secant,
         _ => jenkins::ContactStiffness::Tangent,
     };
     let c2_default = hertz::c2_from_us(EQ6_C2_US);
     let kt_ref = o.q_or("track_ref_load", Q::Force, FORCE, p0)?;
-    let kt = o.q_or("track_stiffness", Q::Stiffness, STIFF, c2_default * kt_ref.sqrt())?;
+    let kt = o.q_or(
+        "track_stiffness",
+        Q::Stiffness,
+        STIFF,
+        c2_default * kt_ref.sqrt(),
+    )?;
     let ct = o.q_or("track_damping", Q::Damping, Range::new(0.0, 1e9), t.ct)?;
     readings.push("K_H in Eq 1 is the tangent Hertz stiffness C1·P^(1/3) unless contact_stiffness_reading = secant".into());
     readings.push("M_e in Eq 1 is the rail effective mass (Table 2-1)".into());
@@ -145,21 +196,58 @@ pub(super) fn jenkins(mut o: Obj<'_>, sys: System) -> Result<Output> {
     }
     out.scalar("p0", "Static wheel load P0", Q::Force, inp.p0_n);
     out.scalar("speed", "Speed V", Q::Speed, inp.speed_m_s);
-    out.scalar("total_angle", "Total dip angle 2α", Q::Angle, inp.total_angle_rad);
+    out.scalar(
+        "total_angle",
+        "Total dip angle 2α",
+        Q::Angle,
+        inp.total_angle_rad,
+    );
     out.scalar("p1", "P1 (Eq 1)", Q::Force, f.p1.force_n);
-    out.scalar("p1_factor", "P1 / P0", Q::Dimensionless, f.p1.dynamic_factor);
-    out.scalar("k_h", "Converged K_H (Eq 4)", Q::Stiffness, f.p1.stiffness_n_m);
-    out.scalar("p1_iterations", "P1 iterations", Q::Dimensionless, f.p1.iterations as f64);
+    out.scalar(
+        "p1_factor",
+        "P1 / P0",
+        Q::Dimensionless,
+        f.p1.dynamic_factor,
+    );
+    out.scalar(
+        "k_h",
+        "Converged K_H (Eq 4)",
+        Q::Stiffness,
+        f.p1.stiffness_n_m,
+    );
+    out.scalar(
+        "p1_iterations",
+        "P1 iterations",
+        Q::Dimensionless,
+        f.p1.iterations as f64,
+    );
     out.scalar("p2", "P2 (Eq 5)", Q::Force, f.p2.force_n);
-    out.scalar("p2_factor", "P2 / P0", Q::Dimensionless, f.p2.dynamic_factor);
-    out.scalar("k_t", "Converged K_t (Eq 6)", Q::Stiffness, f.p2.stiffness_n_m);
-    out.scalar("p2_iterations", "P2 iterations", Q::Dimensionless, f.p2.iterations as f64);
+    out.scalar(
+        "p2_factor",
+        "P2 / P0",
+        Q::Dimensionless,
+        f.p2.dynamic_factor,
+    );
+    out.scalar(
+        "k_t",
+        "Converged K_t (Eq 6)",
+        Q::Stiffness,
+        f.p2.stiffness_n_m,
+    );
+    out.scalar(
+        "p2_iterations",
+        "P2 iterations",
+        Q::Dimensionless,
+        f.p2.iterations as f64,
+    );
     if want_sens {
         let rows = jenkins::sensitivity(&inp).map_err(|e| e.within("inputs"))?;
         let pct = |x: f64| Cell::Num(100.0 * x);
         out.tables.push(Table {
             key: "sensitivity".into(),
-            title: "Sensitivity: % change of P1 and P2 for ±10 % of each input (Table 2-1 as numbers)".into(),
+            title:
+                "Sensitivity: % change of P1 and P2 for ±10 % of each input (Table 2-1 as numbers)"
+                    .into(),
             columns: vec![
                 Column::new("input", "Input", Q::Dimensionless),
                 Column::new("p1_plus_pct", "P1 change, +10 % (%)", Q::Dimensionless),
@@ -197,7 +285,10 @@ pub fn flat_size(o: &mut Obj<'_>, shape: flat::FlatShape, r: f64) -> Result<(f64
     let max_len = r; // a chord subtending ~58°: far beyond any service flat
     let lpath = o.path_of("length");
     match (o.has("length"), o.has("depth")) {
-        (true, true) => Err(Error::invalid(&lpath, "give either length or depth, not both")),
+        (true, true) => Err(Error::invalid(
+            &lpath,
+            "give either length or depth, not both",
+        )),
         (false, true) => {
             let max_d = flat::depth(shape, max_len, r);
             let d = o.q("depth", Q::Length, Range::new(1e-9, max_d))?;
@@ -221,27 +312,48 @@ pub fn flat_size(o: &mut Obj<'_>, shape: flat::FlatShape, r: f64) -> Result<(f64
 
 pub(super) fn flat_geometry(mut o: Obj<'_>, sys: System) -> Result<Output> {
     let shape = flat_shape(&mut o)?;
-    let r = o.q_or("wheel_radius", Q::Length, Range::new(0.05, 5.0), 18.0 * INCH)?;
+    let r = o.q_or(
+        "wheel_radius",
+        Q::Length,
+        Range::new(0.05, 5.0),
+        18.0 * INCH,
+    )?;
     let (l, d) = flat_size(&mut o, shape, r)?;
     o.finish()?;
     let mut out = Output::new("flat_geometry", sys);
     out.scalar("length", "Flat length L", Q::Length, l);
     out.scalar("depth", "Depth for the chosen shape", Q::Length, d);
-    out.scalar("rounded_depth", "Rounded depth L²/16R (BR, Eq 9 D_f)", Q::Length, flat::rounded_depth(l, r));
-    out.scalar("fresh_depth", "Freshly slid depth R − √(R² − L²/4)", Q::Length, flat::fresh_depth(l, r));
+    out.scalar(
+        "rounded_depth",
+        "Rounded depth L²/16R (BR, Eq 9 D_f)",
+        Q::Length,
+        flat::rounded_depth(l, r),
+    );
+    out.scalar(
+        "fresh_depth",
+        "Freshly slid depth R − √(R² − L²/4)",
+        Q::Length,
+        flat::fresh_depth(l, r),
+    );
     out.scalar("wheel_radius", "Wheel radius", Q::Length, r);
     let n = 200;
     let xs: Vec<f64> = (0..=n).map(|i| l * i as f64 / n as f64).collect();
     let fresh: Vec<f64> = xs.iter().map(|&x| flat::fresh_error(x, l, r).0).collect();
     let dr = flat::rounded_depth(l, r);
-    let rounded: Vec<f64> = xs.iter().map(|&x| flat::rounded_error(x, l, dr).0).collect();
+    let rounded: Vec<f64> = xs
+        .iter()
+        .map(|&x| flat::rounded_error(x, l, dr).0)
+        .collect();
     out.series.push(Series {
         key: "error".into(),
         title: "Wheel/rail geometry error along the flat (Eqs 8, 9)".into(),
         x: Column::new("position", "Position from first contact", Q::Length),
         x_data: xs,
         y: vec![
-            (Column::new("fresh", "Freshly slid (Eq 8)", Q::Length), fresh),
+            (
+                Column::new("fresh", "Freshly slid (Eq 8)", Q::Length),
+                fresh,
+            ),
             (Column::new("rounded", "Rounded (Eq 9)", Q::Length), rounded),
         ],
         log_y: false,
@@ -258,9 +370,26 @@ pub fn joint_geometry_inputs(o: &mut Obj<'_>) -> Result<joint::JointGeometry> {
     let g = joint::JointGeometry {
         long_dip_m: o.q_or("delsm", Q::Length, Range::new(0.0, 0.2), j.long_dip_m)?,
         batter_m: o.q_or("delcsp", Q::Length, Range::new(0.0, 0.05), j.batter_m)?,
-        beta_t_per_m: 5.0 / o.q_or("track_span", Q::Length, Range::new(0.5, 100.0), j.track_span_m())?,
-        beta_r_per_m: 5.0 / o.q_or("rail_span", Q::Length, Range::new(0.01, 20.0), j.rail_span_m())?,
-        stiffness_ratio: o.q_or("rj", Q::Dimensionless, Range::new(0.01, 1.0), j.stiffness_ratio)?,
+        beta_t_per_m: 5.0
+            / o.q_or(
+                "track_span",
+                Q::Length,
+                Range::new(0.5, 100.0),
+                j.track_span_m(),
+            )?,
+        beta_r_per_m: 5.0
+            / o.q_or(
+                "rail_span",
+                Q::Length,
+                Range::new(0.01, 20.0),
+                j.rail_span_m(),
+            )?,
+        stiffness_ratio: o.q_or(
+            "rj",
+            Q::Dimensionless,
+            Range::new(0.01, 1.0),
+            j.stiffness_ratio,
+        )?,
     };
     if g.beta_r_per_m < g.beta_t_per_m {
         return Err(Error::invalid(
@@ -275,11 +404,31 @@ pub(super) fn joint_geometry(mut o: Obj<'_>, sys: System) -> Result<Output> {
     let g = joint_geometry_inputs(&mut o)?;
     o.finish()?;
     let mut out = Output::new("joint_geometry", sys);
-    out.scalar("gap_position", "Gap position from dip start", Q::Length, g.gap_m());
-    out.scalar("track_span", "Track span 5/β_T", Q::Length, g.track_span_m());
+    out.scalar(
+        "gap_position",
+        "Gap position from dip start",
+        Q::Length,
+        g.gap_m(),
+    );
+    out.scalar(
+        "track_span",
+        "Track span 5/β_T",
+        Q::Length,
+        g.track_span_m(),
+    );
     out.scalar("rail_span", "Rail span 5/β_R", Q::Length, g.rail_span_m());
-    out.scalar("total_depth", "Total depth at the gap", Q::Length, -g.at(g.gap_m()).ez_m);
-    out.scalar("total_angle", "Total angle change 2α at the gap", Q::Angle, g.total_angle_rad());
+    out.scalar(
+        "total_depth",
+        "Total depth at the gap",
+        Q::Length,
+        -g.at(g.gap_m()).ez_m,
+    );
+    out.scalar(
+        "total_angle",
+        "Total angle change 2α at the gap",
+        Q::Angle,
+        g.total_angle_rad(),
+    );
     let n = 600;
     let span = g.track_span_m();
     let xs: Vec<f64> = (0..=n).map(|i| span * i as f64 / n as f64).collect();
@@ -290,7 +439,10 @@ pub(super) fn joint_geometry(mut o: Obj<'_>, sys: System) -> Result<Output> {
         x: Column::new("position", "Position along rail", Q::Length),
         x_data: xs,
         y: vec![
-            (Column::new("ez", "Geometry error e_z", Q::Length), pts.iter().map(|p| p.ez_m).collect()),
+            (
+                Column::new("ez", "Geometry error e_z", Q::Length),
+                pts.iter().map(|p| p.ez_m).collect(),
+            ),
             (
                 Column::new("stiffness_factor", "K_jnt / K_R", Q::Dimensionless),
                 pts.iter().map(|p| p.stiffness_factor).collect(),
@@ -312,25 +464,43 @@ pub(super) fn wave_speeds(mut o: Obj<'_>, sys: System) -> Result<Output> {
     let h = o.q_or("head_depth", Q::Length, Range::new(1e-3, 1.0), 1.5 * INCH)?;
     let omega = match (o.has("frequency"), o.has("pulse_period")) {
         (true, true) => {
-            return Err(Error::invalid(o.path_of("frequency"), "give either frequency or pulse_period, not both"))
+            return Err(Error::invalid(
+                o.path_of("frequency"),
+                "give either frequency or pulse_period, not both",
+            ))
         }
         (true, false) => o.q("frequency", Q::AngularFrequency, Range::new(1e-3, 1e8))?,
-        (false, true) => waves::omega_of_period(o.q("pulse_period", Q::Time, Range::new(1e-8, 10.0))?),
+        (false, true) => {
+            waves::omega_of_period(o.q("pulse_period", Q::Time, Range::new(1e-8, 10.0))?)
+        }
         _ => 10_470.0,
     };
     let area = match o.q_opt("rail_weight", Q::RailWeight, Range::new(1.0, 1000.0))? {
         Some(w) => {
             if o.has("area") {
-                return Err(Error::invalid(o.path_of("area"), "give either area or rail_weight, not both"));
+                return Err(Error::invalid(
+                    o.path_of("area"),
+                    "give either area or rail_weight, not both",
+                ));
             }
             w / rho
         }
         None => o.q_or("area", Q::Area, Range::new(1e-6, 1.0), 12.8 * INCH * INCH)?,
     };
-    let i = o.q_or("second_moment", Q::AreaMoment, Range::new(1e-12, 1.0), 6.2 * 12.8 * INCH.powi(4))?;
+    let i = o.q_or(
+        "second_moment",
+        Q::AreaMoment,
+        Range::new(1e-12, 1.0),
+        6.2 * 12.8 * INCH.powi(4),
+    )?;
     o.finish()?;
     let mut out = Output::new("wave_speeds", sys);
-    out.scalar("bar_wave_speed", "Bar wave speed √(E/ρ) (Eq 13)", Q::Speed, waves::bar_speed(e, rho));
+    out.scalar(
+        "bar_wave_speed",
+        "Bar wave speed √(E/ρ) (Eq 13)",
+        Q::Speed,
+        waves::bar_speed(e, rho),
+    );
     out.scalar(
         "head_bending_wave_speed",
         "Rail-head bending wave speed (Eq 14)",
@@ -345,6 +515,8 @@ pub(super) fn wave_speeds(mut o: Obj<'_>, sys: System) -> Result<Output> {
     );
     out.scalar("omega", "Forcing frequency ω", Q::AngularFrequency, omega);
     out.scalar("i_over_a", "I/A", Q::Area, i / area);
-    out.reading("Eq 13's 0.281 lb/in³ is a weight density, divided by g = 386 in/s² to give mass density");
+    out.reading(
+        "Eq 13's 0.281 lb/in³ is a weight density, divided by g = 386 in/s² to give mass density",
+    );
     Ok(out)
 }

@@ -63,10 +63,30 @@ pub fn solver_inputs(o: &mut Obj<'_>, rtol_default: f64) -> Result<SolverInputs>
             "rk4" => Method::Rk4,
             _ => Method::Dopri5,
         };
-        rs.solver.rtol = s.q_or("rtol", Q::Dimensionless, Range::new(1e-12, 1e-2), rtol_default)?;
-        rs.solver.h_fixed = s.q_or("step", Q::Time, Range::new(1e-8, 1e-3), Settings::default().h_fixed)?;
-        rs.solver.h_max = s.q_or("h_max", Q::Time, Range::new(1e-7, 0.1), Settings::default().h_max)?;
-        rs.solver.max_steps = s.count_or("max_steps", 10, 50_000_000, Settings::default().max_steps as u64)? as usize;
+        rs.solver.rtol = s.q_or(
+            "rtol",
+            Q::Dimensionless,
+            Range::new(1e-12, 1e-2),
+            rtol_default,
+        )?;
+        rs.solver.h_fixed = s.q_or(
+            "step",
+            Q::Time,
+            Range::new(1e-8, 1e-3),
+            Settings::default().h_fixed,
+        )?;
+        rs.solver.h_max = s.q_or(
+            "h_max",
+            Q::Time,
+            Range::new(1e-7, 0.1),
+            Settings::default().h_max,
+        )?;
+        rs.solver.max_steps = s.count_or(
+            "max_steps",
+            10,
+            50_000_000,
+            Settings::default().max_steps as u64,
+        )? as usize;
         v_eps = s.q_or("snub_v_eps", Q::Speed, Range::new(1e-6, 1.0), V_EPS_DEFAULT)?;
         rs.record_dt = s.q_or("record_dt", Q::Time, Range::new(1e-7, 1e-2), rs.record_dt)?;
         s.finish()?;
@@ -92,9 +112,18 @@ fn flat_source(e: &mut Obj<'_>, t: &Table42, speed: f64) -> Result<(Source, f64)
         _ => FlatShape::Rounded,
     };
     let (l, d) = flat_size(e, shape, t.rwhl)?;
-    let start = e.q_or("start", Q::Length, Range::new(0.0, 1e4), speed * sweep::FLAT_LEAD_S)?;
+    let start = e.q_or(
+        "start",
+        Q::Length,
+        Range::new(0.0, 1e4),
+        speed * sweep::FLAT_LEAD_S,
+    )?;
     let circ = std::f64::consts::TAU * t.rwhl;
-    let period = if e.bool_or("repeat", false)? { Some(circ) } else { None };
+    let period = if e.bool_or("repeat", false)? {
+        Some(circ)
+    } else {
+        None
+    };
     Ok((
         Source::Flat {
             shape,
@@ -122,7 +151,10 @@ pub fn profile_points(e: &mut Obj<'_>) -> Result<Vec<(f64, f64)>> {
         (None, None) => Err(Error::Missing { field: ppath }),
         (Some(arr), None) => {
             if arr.len() > MAX_POINTS {
-                return Err(Error::invalid(ppath, format!("at most {MAX_POINTS} points")));
+                return Err(Error::invalid(
+                    ppath,
+                    format!("at most {MAX_POINTS} points"),
+                ));
             }
             arr.iter()
                 .enumerate()
@@ -164,7 +196,7 @@ pub fn parse_csv(text: &str, xf: f64, yf: f64, field: &str) -> Result<Vec<(f64, 
             continue;
         }
         let cols: Vec<&str> = line
-            .split(|c: char| c == ',' || c == ';' || c == '\t' || c == ' ')
+            .split([',', ';', '\t', ' '])
             .filter(|s| !s.is_empty())
             .collect();
         let parsed: Option<(f64, f64)> = match cols.as_slice() {
@@ -178,7 +210,12 @@ pub fn parse_csv(text: &str, xf: f64, yf: f64, field: &str) -> Result<Vec<(f64, 
                 }
                 pts.push((x * xf, y * yf));
             }
-            Some(_) => return Err(Error::invalid(field, format!("line {}: values must be finite", ln + 1))),
+            Some(_) => {
+                return Err(Error::invalid(
+                    field,
+                    format!("line {}: values must be finite", ln + 1),
+                ))
+            }
             None if pts.is_empty() && ln == first_content_line(text) => continue, // header
             None => {
                 return Err(Error::invalid(
@@ -213,7 +250,12 @@ fn profile_source(e: &mut Obj<'_>, t: &Table42) -> Result<(Source, f64)> {
     let pts = profile_points(e)?;
     let field = e.path_of("points");
     let (period, default_offset) = if src == "wheel" {
-        let c = e.q_or("circumference", Q::Length, Range::new(0.1, 20.0), std::f64::consts::TAU * t.rwhl)?;
+        let c = e.q_or(
+            "circumference",
+            Q::Length,
+            Range::new(0.1, 20.0),
+            std::f64::consts::TAU * t.rwhl,
+        )?;
         (Some(c), pts.first().map(|p| p.0).unwrap_or(0.0))
     } else {
         (None, pts.first().map(|p| p.0).unwrap_or(0.0))
@@ -224,7 +266,13 @@ fn profile_source(e: &mut Obj<'_>, t: &Table42) -> Result<(Source, f64)> {
         Some(c) => c,
         None => pts.last().map(|p| p.0).unwrap_or(0.0) - offset,
     };
-    Ok((Source::Profile { profile: prof, offset_m: offset }, span.max(0.0)))
+    Ok((
+        Source::Profile {
+            profile: prof,
+            offset_m: offset,
+        },
+        span.max(0.0),
+    ))
 }
 
 /// Reads an impact scenario (also used by the sweeps for their common inputs).
@@ -232,12 +280,26 @@ pub fn parse_impact(o: &mut Obj<'_>) -> Result<ImpactScenario> {
     o.choice("model", &["4dof"], "4dof")?;
     let speed = o.q("speed", Q::Speed, SPEED)?;
     let path = o.path_of("excitations");
-    let arr = o.array_opt("excitations")?.ok_or(Error::Missing { field: path.clone() })?;
+    let arr = o.array_opt("excitations")?.ok_or(Error::Missing {
+        field: path.clone(),
+    })?;
     if arr.is_empty() || arr.len() > 50 {
-        return Err(Error::invalid(&path, format!("expected 1 to 50 excitations, found {}", arr.len())));
+        return Err(Error::invalid(
+            &path,
+            format!("expected 1 to 50 excitations, found {}", arr.len()),
+        ));
     }
-    let is_joint = arr.iter().any(|e| e.get("type").and_then(Value::as_str) == Some("joint"));
-    let table = vehicle_track(o, if is_joint { "table4_2_joint" } else { "table4_2_flat" })?;
+    let is_joint = arr
+        .iter()
+        .any(|e| e.get("type").and_then(Value::as_str) == Some("joint"));
+    let table = vehicle_track(
+        o,
+        if is_joint {
+            "table4_2_joint"
+        } else {
+            "table4_2_flat"
+        },
+    )?;
     let solver = solver_inputs(o, 1e-6)?;
     let mut sources = Vec::new();
     let mut extent: f64 = 0.0;
@@ -253,7 +315,13 @@ pub fn parse_impact(o: &mut Obj<'_>) -> Result<ImpactScenario> {
                 if gap_s.is_none() {
                     gap_s = Some((start + g.gap_m()) / speed);
                 }
-                (Source::Joint { geom: g, start_m: start }, start + g.gap_m() + 40e-3 * speed)
+                (
+                    Source::Joint {
+                        geom: g,
+                        start_m: start,
+                    },
+                    start + g.gap_m() + 40e-3 * speed,
+                )
             }
             "profile" => profile_source(&mut e, &table)?,
             _ => flat_source(&mut e, &table, speed)?,
@@ -262,8 +330,17 @@ pub fn parse_impact(o: &mut Obj<'_>) -> Result<ImpactScenario> {
         extent = extent.max(end);
         sources.push(src);
     }
-    let exc = Excitation { speed_m_s: speed, sources };
-    let default_dur = (extent / speed + if gap_s.is_some() { 0.0 } else { sweep::FLAT_POST_S }).max(5e-3);
+    let exc = Excitation {
+        speed_m_s: speed,
+        sources,
+    };
+    let default_dur = (extent / speed
+        + if gap_s.is_some() {
+            0.0
+        } else {
+            sweep::FLAT_POST_S
+        })
+    .max(5e-3);
     let duration = o.q_or("duration", Q::Time, Range::new(1e-4, 60.0), default_dur)?;
     let model = FourDof::new(&table, exc.has_joint(), solver.v_eps)?;
     Ok(ImpactScenario {
@@ -283,15 +360,60 @@ fn add_model_readings(out: &mut Output) {
 }
 
 fn summary_scalars(out: &mut Output, s: &Summary, fst: f64) {
-    out.scalar("peak_wheel_rail", "Peak wheel/rail force", Q::Force, s.peak_fwz_n);
-    out.scalar("t_peak_wheel_rail", "Time of peak wheel/rail force", Q::Time, s.t_peak_fwz_s);
-    out.scalar("impact_factor", "Impact factor (peak / static)", Q::Dimensionless, s.peak_fwz_n / fst);
-    out.scalar("peak_tie_plate", "Peak rail/tie (tie-plate) force", Q::Force, s.peak_ftr_n);
-    out.scalar("t_peak_tie_plate", "Time of peak tie-plate force", Q::Time, s.t_peak_ftr_s);
-    out.scalar("peak_ballast", "Peak tie/ballast force", Q::Force, s.peak_ftt_n);
-    out.scalar("min_wheel_rail", "Minimum wheel/rail force", Q::Force, s.min_fwz_n);
-    out.scalar("zero_load_time", "Total time at zero load (airborne wheel)", Q::Time, s.zero_load_s());
-    out.scalar("pulse", "Impact pulse width above static load", Q::Time, s.pulse_s);
+    out.scalar(
+        "peak_wheel_rail",
+        "Peak wheel/rail force",
+        Q::Force,
+        s.peak_fwz_n,
+    );
+    out.scalar(
+        "t_peak_wheel_rail",
+        "Time of peak wheel/rail force",
+        Q::Time,
+        s.t_peak_fwz_s,
+    );
+    out.scalar(
+        "impact_factor",
+        "Impact factor (peak / static)",
+        Q::Dimensionless,
+        s.peak_fwz_n / fst,
+    );
+    out.scalar(
+        "peak_tie_plate",
+        "Peak rail/tie (tie-plate) force",
+        Q::Force,
+        s.peak_ftr_n,
+    );
+    out.scalar(
+        "t_peak_tie_plate",
+        "Time of peak tie-plate force",
+        Q::Time,
+        s.t_peak_ftr_s,
+    );
+    out.scalar(
+        "peak_ballast",
+        "Peak tie/ballast force",
+        Q::Force,
+        s.peak_ftt_n,
+    );
+    out.scalar(
+        "min_wheel_rail",
+        "Minimum wheel/rail force",
+        Q::Force,
+        s.min_fwz_n,
+    );
+    out.scalar(
+        "zero_load_time",
+        "Total time at zero load (airborne wheel)",
+        Q::Time,
+        s.zero_load_s(),
+    );
+    out.scalar(
+        "pulse",
+        "Impact pulse width above static load",
+        Q::Time,
+        s.pulse_s,
+    );
     out.scalar("static_wheel_load", "Static wheel load", Q::Force, fst);
 }
 
@@ -307,14 +429,39 @@ pub(super) fn impact(mut o: Obj<'_>, sys: System) -> Result<Output> {
     summary_scalars(&mut out, &s, sc.model.fst);
     if let Some(j) = s.joint {
         let gap = sc.gap_s.unwrap_or(0.0);
-        out.scalar("p1", "P1 (wheel/rail, ≤ 3 ms after the gap)", Q::Force, j.p1_n);
-        out.scalar("t_p1_after_gap", "P1 time after the gap", Q::Time, j.t_p1_s - gap);
-        out.scalar("p1_tie_plate", "P1 at the tie plate (rail/tie force)", Q::Force, j.p1_tieplate_n);
+        out.scalar(
+            "p1",
+            "P1 (wheel/rail, ≤ 3 ms after the gap)",
+            Q::Force,
+            j.p1_n,
+        );
+        out.scalar(
+            "t_p1_after_gap",
+            "P1 time after the gap",
+            Q::Time,
+            j.t_p1_s - gap,
+        );
+        out.scalar(
+            "p1_tie_plate",
+            "P1 at the tie plate (rail/tie force)",
+            Q::Force,
+            j.p1_tieplate_n,
+        );
         out.scalar("p2", "P2 (after the low-pass)", Q::Force, j.p2_n);
         out.scalar("p2_unfiltered", "P2, unfiltered", Q::Force, j.p2_raw_n);
-        out.scalar("t_p2_after_p1", "P2 time after P1", Q::Time, j.t_p2_s - j.t_p1_s);
+        out.scalar(
+            "t_p2_after_p1",
+            "P2 time after P1",
+            Q::Time,
+            j.t_p2_s - j.t_p1_s,
+        );
         if let Some(fc) = sc.run.p2_lowpass_hz {
-            out.scalar("p2_lowpass", "P2 low-pass cut-off (zero-phase)", Q::Frequency, fc);
+            out.scalar(
+                "p2_lowpass",
+                "P2 low-pass cut-off (zero-phase)",
+                Q::Frequency,
+                fc,
+            );
             out.reading("P2 read after a zero-phase 2nd-order Butterworth low-pass (run forwards and backwards), as Section 3.2 advises filtering below 200 Hz");
         }
     }
@@ -322,13 +469,36 @@ pub(super) fn impact(mut o: Obj<'_>, sys: System) -> Result<Output> {
     out.tables.push(Table {
         key: "zero_load_intervals".into(),
         title: "Zero-load (airborne wheel) intervals".into(),
-        columns: vec![Column::new("start", "From", Q::Time), Column::new("end", "To", Q::Time), Column::new("length", "Duration", Q::Time)],
-        rows: s.zero_load.iter().map(|(a, b)| vec![Cell::Num(*a), Cell::Num(*b), Cell::Num(b - a)]).collect(),
+        columns: vec![
+            Column::new("start", "From", Q::Time),
+            Column::new("end", "To", Q::Time),
+            Column::new("length", "Duration", Q::Time),
+        ],
+        rows: s
+            .zero_load
+            .iter()
+            .map(|(a, b)| vec![Cell::Num(*a), Cell::Num(*b), Cell::Num(b - a)])
+            .collect(),
     });
     modes_table(&mut out, &sc.model);
-    out.scalar("steps_accepted", "Solver steps accepted", Q::Dimensionless, s.stats.accepted as f64);
-    out.scalar("steps_rejected", "Solver steps rejected", Q::Dimensionless, s.stats.rejected as f64);
-    out.scalar("events", "Contact events located", Q::Dimensionless, s.stats.events as f64);
+    out.scalar(
+        "steps_accepted",
+        "Solver steps accepted",
+        Q::Dimensionless,
+        s.stats.accepted as f64,
+    );
+    out.scalar(
+        "steps_rejected",
+        "Solver steps rejected",
+        Q::Dimensionless,
+        s.stats.rejected as f64,
+    );
+    out.scalar(
+        "events",
+        "Contact events located",
+        Q::Dimensionless,
+        s.stats.events as f64,
+    );
     if let Some(h) = hist {
         out.series.push(Series {
             key: "forces".into(),
@@ -337,7 +507,10 @@ pub(super) fn impact(mut o: Obj<'_>, sys: System) -> Result<Output> {
             x_data: h.t.clone(),
             y: vec![
                 (Column::new("wheel_rail", "Wheel/rail", Q::Force), h.fwz),
-                (Column::new("tie_plate", "Rail/tie (tie plate)", Q::Force), h.ftr),
+                (
+                    Column::new("tie_plate", "Rail/tie (tie plate)", Q::Force),
+                    h.ftr,
+                ),
                 (Column::new("ballast", "Tie/ballast", Q::Force), h.ftt),
                 (Column::new("suspension", "Spring group", Q::Force), h.fkz),
             ],
@@ -353,7 +526,10 @@ pub(super) fn impact(mut o: Obj<'_>, sys: System) -> Result<Output> {
                 (Column::new("wheelset", "Wheelset", Q::Length), h.za),
                 (Column::new("rail", "Rail", Q::Length), h.zr),
                 (Column::new("tie", "Tie/ballast", Q::Length), h.zt),
-                (Column::new("geometry_error", "Geometry error e_z", Q::Length), h.ez),
+                (
+                    Column::new("geometry_error", "Geometry error e_z", Q::Length),
+                    h.ez,
+                ),
             ],
             log_y: false,
         });
@@ -366,17 +542,76 @@ fn energy_out(out: &mut Output, s: &Summary, sc: &ImpactScenario) {
     let total = e.dissipated_j();
     let v = sc.exc.speed_m_s;
     let circ = std::f64::consts::TAU * sc.table.rwhl;
-    out.scalar("energy_vehicle", "Energy dissipated in the vehicle suspension", Q::Energy, e.vehicle_j);
-    out.scalar("energy_track", "Energy dissipated in the track (contact, pad, ballast)", Q::Energy, e.track_j());
-    out.scalar("energy_contact", "  of which wheel/rail contact damping", Q::Energy, e.contact_j);
-    out.scalar("energy_pad", "  of which rail/tie pad damping", Q::Energy, e.pad_j);
-    out.scalar("energy_ballast", "  of which tie/ballast damping", Q::Energy, e.ballast_j);
-    out.scalar("vehicle_share", "Vehicle share of dissipation", Q::Dimensionless, if total > 0.0 { e.vehicle_j / total } else { 0.0 });
-    out.scalar("work_excitation", "Work done by the excitation", Q::Energy, e.work_j);
-    out.scalar("energy_balance_error", "Energy balance error |W − D − ΔE| / W", Q::Dimensionless, e.balance_error());
-    out.scalar("power_over_run", "Average power over the run", Q::Power, total / s.t_end_s);
-    out.scalar("power_once_per_rev", "Average power if once per wheel revolution", Q::Power, total * v / circ);
-    out.scalar("drag_force", "Equivalent drag force (energy per revolution / circumference)", Q::Force, total / circ);
+    out.scalar(
+        "energy_vehicle",
+        "Energy dissipated in the vehicle suspension",
+        Q::Energy,
+        e.vehicle_j,
+    );
+    out.scalar(
+        "energy_track",
+        "Energy dissipated in the track (contact, pad, ballast)",
+        Q::Energy,
+        e.track_j(),
+    );
+    out.scalar(
+        "energy_contact",
+        "  of which wheel/rail contact damping",
+        Q::Energy,
+        e.contact_j,
+    );
+    out.scalar(
+        "energy_pad",
+        "  of which rail/tie pad damping",
+        Q::Energy,
+        e.pad_j,
+    );
+    out.scalar(
+        "energy_ballast",
+        "  of which tie/ballast damping",
+        Q::Energy,
+        e.ballast_j,
+    );
+    out.scalar(
+        "vehicle_share",
+        "Vehicle share of dissipation",
+        Q::Dimensionless,
+        if total > 0.0 {
+            e.vehicle_j / total
+        } else {
+            0.0
+        },
+    );
+    out.scalar(
+        "work_excitation",
+        "Work done by the excitation",
+        Q::Energy,
+        e.work_j,
+    );
+    out.scalar(
+        "energy_balance_error",
+        "Energy balance error |W − D − ΔE| / W",
+        Q::Dimensionless,
+        e.balance_error(),
+    );
+    out.scalar(
+        "power_over_run",
+        "Average power over the run",
+        Q::Power,
+        total / s.t_end_s,
+    );
+    out.scalar(
+        "power_once_per_rev",
+        "Average power if once per wheel revolution",
+        Q::Power,
+        total * v / circ,
+    );
+    out.scalar(
+        "drag_force",
+        "Equivalent drag force (energy per revolution / circumference)",
+        Q::Force,
+        total / circ,
+    );
     out.reading("energy account as Section 5.1 / Table 5-1: damping forces × relative velocities summed over the run for vehicle and track; wheel/rail contact damping counted with the track");
 }
 
@@ -406,18 +641,45 @@ fn modes_table(out: &mut Output, m: &FourDof) {
 pub(super) fn modes(mut o: Obj<'_>, sys: System) -> Result<Output> {
     let geometry = o.choice("geometry", &["flat", "joint"], "flat")?;
     let joint = geometry == "joint";
-    let t = vehicle_track(&mut o, if joint { "table4_2_joint" } else { "table4_2_flat" })?;
+    let t = vehicle_track(
+        &mut o,
+        if joint {
+            "table4_2_joint"
+        } else {
+            "table4_2_flat"
+        },
+    )?;
     o.finish()?;
     let m = FourDof::new(&t, joint, V_EPS_DEFAULT)?;
     let mut out = Output::new("modes", sys);
     add_model_readings(&mut out);
     out.reading("linearised about the static state: tangent contact and rail/tie stiffness at FST, body mass ρ·M_c/4 (energy-consistent with Table 4-1 row 1)");
-    out.scalar("k_contact", "Tangent contact stiffness at FST", Q::Stiffness, m.k_contact());
-    out.scalar("k_pad", "Tangent rail/tie stiffness at FST", Q::Stiffness, m.k_pad());
-    out.scalar("k_track", "Track stiffness (pad and ballast in series)", Q::Stiffness, 1.0 / (1.0 / m.k_pad() + 1.0 / m.kt));
+    out.scalar(
+        "k_contact",
+        "Tangent contact stiffness at FST",
+        Q::Stiffness,
+        m.k_contact(),
+    );
+    out.scalar(
+        "k_pad",
+        "Tangent rail/tie stiffness at FST",
+        Q::Stiffness,
+        m.k_pad(),
+    );
+    out.scalar(
+        "k_track",
+        "Track stiffness (pad and ballast in series)",
+        Q::Stiffness,
+        1.0 / (1.0 / m.k_pad() + 1.0 / m.kt),
+    );
     out.scalar("delzh", "Static contact approach DELZH", Q::Length, m.dzh);
     out.scalar("delzr", "Static rail deflection DELZR", Q::Length, m.dzr);
-    out.scalar("delzt", "Static tie/ballast deflection DELZT", Q::Length, m.dzt);
+    out.scalar(
+        "delzt",
+        "Static tie/ballast deflection DELZT",
+        Q::Length,
+        m.dzt,
+    );
     modes_table(&mut out, &m);
     Ok(out)
 }
@@ -439,7 +701,12 @@ fn flat_common(o: &mut Obj<'_>, rtol: f64) -> Result<FlatCommon> {
         _ => FlatShape::Rounded,
     };
     let solver = solver_inputs(o, rtol)?;
-    let post_s = o.q_or("post_time", Q::Time, Range::new(1e-3, 1.0), sweep::FLAT_POST_S)?;
+    let post_s = o.q_or(
+        "post_time",
+        Q::Time,
+        Range::new(1e-3, 1.0),
+        sweep::FLAT_POST_S,
+    )?;
     let model = FourDof::new(&table, false, solver.v_eps)?;
     Ok(FlatCommon {
         table,
@@ -451,14 +718,24 @@ fn flat_common(o: &mut Obj<'_>, rtol: f64) -> Result<FlatCommon> {
 }
 
 /// A list given explicitly (`key`) or as `key_min`, `key_max`, `key_count`.
-fn axis(o: &mut Obj<'_>, key: &'static str, q: Q, range: Range, default: (f64, f64, u64), max_n: u64) -> Result<Vec<f64>> {
+fn axis(
+    o: &mut Obj<'_>,
+    key: &'static str,
+    q: Q,
+    range: Range,
+    default: (f64, f64, u64),
+    max_n: u64,
+) -> Result<Vec<f64>> {
     let (kmin, kmax, kn) = match key {
         "lengths" => ("length_min", "length_max", "length_count"),
         _ => ("speed_min", "speed_max", "speed_count"),
     };
     if let Some(list) = o.q_list(key, q, range, max_n as usize)? {
         if o.has(kmin) || o.has(kmax) || o.has(kn) {
-            return Err(Error::invalid(o.path_of(key), format!("give either {key} or {kmin}/{kmax}/{kn}, not both")));
+            return Err(Error::invalid(
+                o.path_of(key),
+                format!("give either {key} or {kmin}/{kmax}/{kn}, not both"),
+            ));
         }
         return Ok(list);
     }
@@ -466,7 +743,10 @@ fn axis(o: &mut Obj<'_>, key: &'static str, q: Q, range: Range, default: (f64, f
     let b = o.q_or(kmax, q, range, default.1)?;
     let n = o.count_or(kn, 1, max_n, default.2)?;
     if b < a {
-        return Err(Error::invalid(o.path_of(kmax), format!("must not be below {kmin}")));
+        return Err(Error::invalid(
+            o.path_of(kmax),
+            format!("must not be below {kmin}"),
+        ));
     }
     Ok(sweep::linspace(a, b, n as usize))
 }
@@ -480,8 +760,22 @@ pub const MAX_CELLS: u64 = 250_000;
 
 pub(super) fn flat_sweep(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Result<Output> {
     let c = flat_common(&mut o, sweep::SWEEP_RTOL)?;
-    let lengths = axis(&mut o, "lengths", Q::Length, flat_length_range(&c), (0.5 * INCH, 4.0 * INCH, 8), 2000)?;
-    let speeds = axis(&mut o, "speeds", Q::Speed, SPEED, (5.0 * MPH, 100.0 * MPH, 20), 2000)?;
+    let lengths = axis(
+        &mut o,
+        "lengths",
+        Q::Length,
+        flat_length_range(&c),
+        (0.5 * INCH, 4.0 * INCH, 8),
+        2000,
+    )?;
+    let speeds = axis(
+        &mut o,
+        "speeds",
+        Q::Speed,
+        SPEED,
+        (5.0 * MPH, 100.0 * MPH, 20),
+        2000,
+    )?;
     o.finish()?;
     let cells = (lengths.len() * speeds.len()) as u64;
     if cells > MAX_CELLS {
@@ -490,7 +784,16 @@ pub(super) fn flat_sweep(mut o: Obj<'_>, sys: System, progress: Progress<'_>) ->
             format!("{cells} cells requested; at most {MAX_CELLS} per sweep (split it, or use fewer lengths or speeds)"),
         ));
     }
-    let grid = sweep::flat_grid(&c.model, c.shape, c.table.rwhl, &lengths, &speeds, c.post_s, &c.run, progress)?;
+    let grid = sweep::flat_grid(
+        &c.model,
+        c.shape,
+        c.table.rwhl,
+        &lengths,
+        &speeds,
+        c.post_s,
+        &c.run,
+        progress,
+    )?;
     let mut out = Output::new("flat_sweep", sys);
     add_model_readings(&mut out);
     out.reading("rounded flats use the British Rail depth L²/16R with R the wheel radius (the report's zero-load table put the diameter there)");
@@ -530,8 +833,15 @@ pub(super) fn flat_sweep(mut o: Obj<'_>, sys: System, progress: Progress<'_>) ->
     let mut ys = Vec::new();
     for (i, l) in lengths.iter().enumerate() {
         ys.push((
-            Column::new(&format!("peak_len{i}"), &format!("L = {:.3} in", l / INCH), Q::Force),
-            grid[i * speeds.len()..(i + 1) * speeds.len()].iter().map(|c| c.peak_fwz_n).collect(),
+            Column::new(
+                &format!("peak_len{i}"),
+                &format!("L = {:.3} in", l / INCH),
+                Q::Force,
+            ),
+            grid[i * speeds.len()..(i + 1) * speeds.len()]
+                .iter()
+                .map(|c| c.peak_fwz_n)
+                .collect(),
         ));
         if ys.len() >= 12 {
             break;
@@ -550,7 +860,14 @@ pub(super) fn flat_sweep(mut o: Obj<'_>, sys: System, progress: Progress<'_>) ->
 
 pub(super) fn liftoff(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Result<Output> {
     let c = flat_common(&mut o, 1e-6)?;
-    let lengths = axis(&mut o, "lengths", Q::Length, flat_length_range(&c), (1.0 * INCH, 3.0 * INCH, 3), 200)?;
+    let lengths = axis(
+        &mut o,
+        "lengths",
+        Q::Length,
+        flat_length_range(&c),
+        (1.0 * INCH, 3.0 * INCH, 3),
+        200,
+    )?;
     let v_lo = o.q_or("speed_min", Q::Speed, SPEED, 2.0 * MPH)?;
     let v_hi = o.q_or("speed_max", Q::Speed, SPEED, 120.0 * MPH)?;
     let n_scan = o.count_or("scan_count", 2, 2000, 60)? as usize;
@@ -566,13 +883,28 @@ pub(super) fn liftoff(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Re
     let mut ys = Vec::new();
     let n = lengths.len();
     for (i, &l) in lengths.iter().enumerate() {
-        let spec = FlatSpec { shape: c.shape, length_m: l, radius_m: c.table.rwhl };
+        let spec = FlatSpec {
+            shape: c.shape,
+            length_m: l,
+            radius_m: c.table.rwhl,
+        };
         let mut cancel = || progress((i as f64 + 0.5) / n as f64);
-        let r = sweep::liftoff_speed(&c.model, &spec, v_lo, v_hi, n_scan, tol, &c.run, &mut cancel)?;
+        let r = sweep::liftoff_speed(
+            &c.model,
+            &spec,
+            v_lo,
+            v_hi,
+            n_scan,
+            tol,
+            &c.run,
+            &mut cancel,
+        )?;
         rows.push(vec![
             Cell::Num(l),
             Cell::Num(flat::depth(c.shape, l, c.table.rwhl)),
-            r.critical_m_s.map(Cell::Num).unwrap_or(Cell::Text("none up to speed_max".into())),
+            r.critical_m_s
+                .map(Cell::Num)
+                .unwrap_or(Cell::Text("none up to speed_max".into())),
             Cell::Num(r.resolution_m_s),
         ]);
         if let Some(v) = r.critical_m_s {
@@ -599,7 +931,10 @@ pub(super) fn liftoff(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Re
         title: "Lift-off critical speed versus flat length".into(),
         x: Column::new("length", "Flat length", Q::Length),
         x_data: xs,
-        y: vec![(Column::new("critical_speed", "Critical speed", Q::Speed), ys)],
+        y: vec![(
+            Column::new("critical_speed", "Critical speed", Q::Speed),
+            ys,
+        )],
         log_y: false,
     });
     Ok(out)
@@ -620,20 +955,39 @@ fn joint_common(o: &mut Obj<'_>) -> Result<(Table42, JointGeometry, SolverInputs
     Ok((t, g, s))
 }
 
-pub(super) fn joint_speed_sweep(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Result<Output> {
+pub(super) fn joint_speed_sweep(
+    mut o: Obj<'_>,
+    sys: System,
+    progress: Progress<'_>,
+) -> Result<Output> {
     let (t, g, s) = joint_common(&mut o)?;
-    let speeds = axis(&mut o, "speeds", Q::Speed, Range::new(0.5, 150.0), (10.0 * MPH, 80.0 * MPH, 8), 500)?;
+    let speeds = axis(
+        &mut o,
+        "speeds",
+        Q::Speed,
+        Range::new(0.5, 150.0),
+        (10.0 * MPH, 80.0 * MPH, 8),
+        500,
+    )?;
     o.finish()?;
     let m = FourDof::new(&t, true, s.v_eps)?;
     let (mut p1, mut p1t, mut p2) = (Vec::new(), Vec::new(), Vec::new());
     let mut rows = Vec::new();
     for (i, &v) in speeds.iter().enumerate() {
         let (sm, _) = sweep::joint_passage(&m, &g, v, &s.run)?;
-        let j = sm.joint.ok_or_else(|| Error::invalid("inputs", "joint peaks missing"))?;
+        let j = sm
+            .joint
+            .ok_or_else(|| Error::invalid("inputs", "joint peaks missing"))?;
         p1.push(j.p1_n);
         p1t.push(j.p1_tieplate_n);
         p2.push(j.p2_n);
-        rows.push(vec![Cell::Num(v), Cell::Num(j.p1_n), Cell::Num(j.p1_tieplate_n), Cell::Num(j.p2_n), Cell::Num(j.p2_raw_n)]);
+        rows.push(vec![
+            Cell::Num(v),
+            Cell::Num(j.p1_n),
+            Cell::Num(j.p1_tieplate_n),
+            Cell::Num(j.p2_n),
+            Cell::Num(j.p2_raw_n),
+        ]);
         if !progress((i + 1) as f64 / speeds.len() as f64) {
             return Err(Error::Cancelled);
         }
@@ -680,9 +1034,21 @@ pub(super) fn speed_limit(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -
     if v_hi <= v_lo {
         return Err(Error::invalid("inputs.speed_max", "must exceed speed_min"));
     }
-    let spec = FlatSpec { shape: c.shape, length_m: l, radius_m: c.table.rwhl };
+    let spec = FlatSpec {
+        shape: c.shape,
+        length_m: l,
+        radius_m: c.table.rwhl,
+    };
     let tie = which == "tie_plate";
-    let mut f = |v: f64| sweep::flat_impact(&c.model, &spec, v, c.post_s, &c.run).map(|s| if tie { s.peak_ftr_n } else { s.peak_fwz_n });
+    let mut f = |v: f64| {
+        sweep::flat_impact(&c.model, &spec, v, c.post_s, &c.run).map(|s| {
+            if tie {
+                s.peak_ftr_n
+            } else {
+                s.peak_fwz_n
+            }
+        })
+    };
     let xs = sweep::linspace(v_lo, v_hi, n);
     let (cross, vals) = sweep::crossings(&xs, limit, tol, &mut f, progress)?;
     let mut out = Output::new("speed_limit", sys);
@@ -697,19 +1063,39 @@ pub(super) fn speed_limit(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -
         Some(cross.iter().find(|c| c.1 > 0).map(|c| c.0).unwrap_or(v_hi))
     };
     match safe_to {
-        Some(v) => out.scalar("max_safe_speed", "Highest speed keeping the peak below the limit (from speed_min)", Q::Speed, v),
-        None => out.warnings.push("the peak exceeds the limit already at speed_min".into()),
+        Some(v) => out.scalar(
+            "max_safe_speed",
+            "Highest speed keeping the peak below the limit (from speed_min)",
+            Q::Speed,
+            v,
+        ),
+        None => out
+            .warnings
+            .push("the peak exceeds the limit already at speed_min".into()),
     }
     if safe_to == Some(v_hi) {
-        out.warnings.push("the peak stays below the limit over the whole speed range".into());
+        out.warnings
+            .push("the peak stays below the limit over the whole speed range".into());
     }
     out.tables.push(Table {
         key: "crossings".into(),
         title: "Speeds where the peak force crosses the limit".into(),
-        columns: vec![Column::new("speed", "Speed", Q::Speed), Column::new("direction", "Direction", Q::Dimensionless)],
+        columns: vec![
+            Column::new("speed", "Speed", Q::Speed),
+            Column::new("direction", "Direction", Q::Dimensionless),
+        ],
         rows: cross
             .iter()
-            .map(|(v, d)| vec![Cell::Num(*v), Cell::Text(if *d > 0 { "rises above".into() } else { "falls below".into() })])
+            .map(|(v, d)| {
+                vec![
+                    Cell::Num(*v),
+                    Cell::Text(if *d > 0 {
+                        "rises above".into()
+                    } else {
+                        "falls below".into()
+                    }),
+                ]
+            })
             .collect(),
     });
     out.series.push(Series {
@@ -723,7 +1109,11 @@ pub(super) fn speed_limit(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -
     Ok(out)
 }
 
-pub(super) fn flat_from_reading(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Result<Output> {
+pub(super) fn flat_from_reading(
+    mut o: Obj<'_>,
+    sys: System,
+    progress: Progress<'_>,
+) -> Result<Output> {
     let c = flat_common(&mut o, 1e-6)?;
     let reading = o.q("reading", Q::Force, Range::new(1.0, 1e8))?;
     let speed = o.q("speed", Q::Speed, SPEED)?;
@@ -734,12 +1124,19 @@ pub(super) fn flat_from_reading(mut o: Obj<'_>, sys: System, progress: Progress<
     let tol = o.q_or("tolerance", Q::Length, Range::new(1e-7, 0.01), 0.005 * INCH)?;
     o.finish()?;
     if l_hi <= l_lo {
-        return Err(Error::invalid("inputs.length_max", "must exceed length_min"));
+        return Err(Error::invalid(
+            "inputs.length_max",
+            "must exceed length_min",
+        ));
     }
     let r = c.table.rwhl;
     let shape = c.shape;
     let mut f = |l: f64| {
-        let spec = FlatSpec { shape, length_m: l, radius_m: r };
+        let spec = FlatSpec {
+            shape,
+            length_m: l,
+            radius_m: r,
+        };
         sweep::flat_impact(&c.model, &spec, speed, c.post_s, &c.run).map(|s| s.peak_fwz_n)
     };
     let xs = sweep::linspace(l_lo, l_hi, n);
@@ -748,15 +1145,27 @@ pub(super) fn flat_from_reading(mut o: Obj<'_>, sys: System, progress: Progress<
     add_model_readings(&mut out);
     out.scalar("reading", "Detector reading", Q::Force, reading);
     out.scalar("speed", "Speed", Q::Speed, speed);
-    out.scalar("solutions", "Flat lengths that explain the reading", Q::Dimensionless, cross.len() as f64);
+    out.scalar(
+        "solutions",
+        "Flat lengths that explain the reading",
+        Q::Dimensionless,
+        cross.len() as f64,
+    );
     if cross.is_empty() {
-        out.warnings.push("no flat length in the range gives this peak at this speed".into());
+        out.warnings
+            .push("no flat length in the range gives this peak at this speed".into());
     }
     out.tables.push(Table {
         key: "flat_lengths".into(),
         title: "Flat lengths giving the reading (every solution in the range)".into(),
-        columns: vec![Column::new("length", "Flat length", Q::Length), Column::new("depth", "Flat depth", Q::Length)],
-        rows: cross.iter().map(|(l, _)| vec![Cell::Num(*l), Cell::Num(flat::depth(shape, *l, r))]).collect(),
+        columns: vec![
+            Column::new("length", "Flat length", Q::Length),
+            Column::new("depth", "Flat depth", Q::Length),
+        ],
+        rows: cross
+            .iter()
+            .map(|(l, _)| vec![Cell::Num(*l), Cell::Num(flat::depth(shape, *l, r))])
+            .collect(),
     });
     out.series.push(Series {
         key: "peak_vs_length".into(),

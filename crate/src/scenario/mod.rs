@@ -29,19 +29,52 @@ pub const MAX_BYTES: usize = 64 * 1024 * 1024;
 /// Every scenario kind, with a one-line description.
 pub const KINDS: &[(&str, &str)] = &[
     ("hertz", "Hertz contact deflection and stiffness, Eqs 2-4"),
-    ("jenkins", "British Rail P1/P2 at a dipped joint, Eqs 1, 4-6, with sensitivity"),
-    ("flat_geometry", "Wheel-flat depth and error shape, Eqs 8-9 and BR depths"),
-    ("joint_geometry", "Joint No. 50 dip and stiffness profile, Eqs 29-35"),
+    (
+        "jenkins",
+        "British Rail P1/P2 at a dipped joint, Eqs 1, 4-6, with sensitivity",
+    ),
+    (
+        "flat_geometry",
+        "Wheel-flat depth and error shape, Eqs 8-9 and BR depths",
+    ),
+    (
+        "joint_geometry",
+        "Joint No. 50 dip and stiffness profile, Eqs 29-35",
+    ),
     ("wave_speeds", "Rail stress-wave speeds, Eqs 13-15"),
-    ("exceedance", "Traffic load exceedance and MGT, Eqs 11-12, Tables 3-1/3-3"),
-    ("exceedance_table", "Table 3-3 layout from a user's load-exceedance table"),
-    ("impact", "Time-domain 4-DOF impact (joint, flats, profiles), Tables 4-1/4-2"),
-    ("modes", "Linearised natural frequencies and mode shapes of the 4-DOF model"),
-    ("flat_sweep", "Flat length x speed grid of peak forces (Figs 4-10/4-11)"),
-    ("liftoff", "Zero-load (lift-off) critical speed for each flat length"),
+    (
+        "exceedance",
+        "Traffic load exceedance and MGT, Eqs 11-12, Tables 3-1/3-3",
+    ),
+    (
+        "exceedance_table",
+        "Table 3-3 layout from a user's load-exceedance table",
+    ),
+    (
+        "impact",
+        "Time-domain 4-DOF impact (joint, flats, profiles), Tables 4-1/4-2",
+    ),
+    (
+        "modes",
+        "Linearised natural frequencies and mode shapes of the 4-DOF model",
+    ),
+    (
+        "flat_sweep",
+        "Flat length x speed grid of peak forces (Figs 4-10/4-11)",
+    ),
+    (
+        "liftoff",
+        "Zero-load (lift-off) critical speed for each flat length",
+    ),
     ("joint_speed_sweep", "Joint P1/P2 versus speed (Fig 4-7)"),
-    ("speed_limit", "Highest speed keeping the peak force below a limit, per flat"),
-    ("flat_from_reading", "Flat lengths that explain a detector reading at a speed"),
+    (
+        "speed_limit",
+        "Highest speed keeping the peak force below a limit, per flat",
+    ),
+    (
+        "flat_from_reading",
+        "Flat lengths that explain a detector reading at a speed",
+    ),
 ];
 
 /// A parsed envelope: kind, display system and the raw inputs.
@@ -80,7 +113,11 @@ pub fn envelope(doc: &Value) -> Result<Envelope<'_>> {
                 ),
             ))
         }
-        None => return Err(Error::Missing { field: "kind".into() }),
+        None => {
+            return Err(Error::Missing {
+                field: "kind".into(),
+            })
+        }
     };
     let system = match top.str_opt("units")? {
         Some(s) => System::parse(s, "units")?,
@@ -112,7 +149,11 @@ pub fn parse_text(text: &str) -> Result<Value> {
     serde_json::from_str(text).map_err(|e| {
         Error::invalid(
             "",
-            format!("not valid JSON: {e} (line {}, column {})", e.line(), e.column()),
+            format!(
+                "not valid JSON: {e} (line {}, column {})",
+                e.line(),
+                e.column()
+            ),
         )
     })
 }
@@ -151,7 +192,10 @@ pub fn run_with_progress(doc: &Value, progress: Progress<'_>) -> Result<Output> 
         "joint_speed_sweep" => dynamic::joint_speed_sweep(obj, env.system, progress),
         "speed_limit" => dynamic::speed_limit(obj, env.system, progress),
         "flat_from_reading" => dynamic::flat_from_reading(obj, env.system, progress),
-        other => Err(Error::invalid("kind", format!("'{other}' is not implemented"))),
+        other => Err(Error::invalid(
+            "kind",
+            format!("'{other}' is not implemented"),
+        )),
     }?;
     Ok(out)
 }

@@ -16,7 +16,12 @@ fn common(o: &mut Obj<'_>) -> Result<(Vec<f64>, f64, Vec<f64>)> {
     let mgt = o
         .q_list("mgt", Q::Dimensionless, MGT, 50)?
         .unwrap_or_else(|| TABLE3_3_MGT.to_vec());
-    let apm = o.q_or("axles_per_mgt", Q::Dimensionless, Range::new(1.0, 1e9), AXLES_PER_MGT)?;
+    let apm = o.q_or(
+        "axles_per_mgt",
+        Q::Dimensionless,
+        Range::new(1.0, 1e9),
+        AXLES_PER_MGT,
+    )?;
     let limits = o
         .q_list("limits", Q::Force, Range::new(1.0, 1e8), 20)?
         .unwrap_or_else(|| vec![75.0 * KIP, 85.0 * KIP]);
@@ -29,7 +34,10 @@ fn read_classes(o: &mut Obj<'_>, cov: f64) -> Result<Vec<VehicleClass>> {
         return Ok(presets::table3_1(cov));
     };
     if arr.is_empty() || arr.len() > 50 {
-        return Err(Error::invalid(path, format!("expected 1 to 50 classes, found {}", arr.len())));
+        return Err(Error::invalid(
+            path,
+            format!("expected 1 to 50 classes, found {}", arr.len()),
+        ));
     }
     let preset = presets::table3_1(cov);
     let mut out = Vec::with_capacity(arr.len());
@@ -41,7 +49,9 @@ fn read_classes(o: &mut Obj<'_>, cov: f64) -> Result<Vec<VehicleClass>> {
             0 => None,
             k => Some(preset[(k - 1) as usize].clone()),
         };
-        let need = |name: &str| Error::Missing { field: format!("{p}.{name}") };
+        let need = |name: &str| Error::Missing {
+            field: format!("{p}.{name}"),
+        };
         let name = c.str_opt("name")?.map(str::to_string);
         let share = c.q_opt("share", Q::Dimensionless, Range::new(0.0, 1.0))?;
         let mean = c.q_opt("mean", Q::Force, Range::new(1.0, 1e8))?;
@@ -49,15 +59,21 @@ fn read_classes(o: &mut Obj<'_>, cov: f64) -> Result<Vec<VehicleClass>> {
         let mean_dyn = c.q_opt("mean_dyn", Q::Force, Range::new(1e-3, 1e8))?;
         let r = c.q_opt("r", Q::Dimensionless, Range::new(0.0, 1.0))?;
         c.finish()?;
-        let mean_n = mean.or(base.as_ref().map(|b| b.mean_n)).ok_or_else(|| need("mean"))?;
+        let mean_n = mean
+            .or(base.as_ref().map(|b| b.mean_n))
+            .ok_or_else(|| need("mean"))?;
         out.push(VehicleClass {
             name: name
                 .or(base.as_ref().map(|b| b.name.clone()))
                 .unwrap_or_else(|| format!("Class {}", i + 1)),
-            share: share.or(base.as_ref().map(|b| b.share)).ok_or_else(|| need("share"))?,
+            share: share
+                .or(base.as_ref().map(|b| b.share))
+                .ok_or_else(|| need("share"))?,
             mean_n,
             sigma_n: sigma.unwrap_or(cov * mean_n),
-            mean_dyn_n: mean_dyn.or(base.as_ref().map(|b| b.mean_dyn_n)).ok_or_else(|| need("mean_dyn"))?,
+            mean_dyn_n: mean_dyn
+                .or(base.as_ref().map(|b| b.mean_dyn_n))
+                .ok_or_else(|| need("mean_dyn"))?,
             r: r.or(base.as_ref().map(|b| b.r)).ok_or_else(|| need("r"))?,
         });
     }
@@ -67,20 +83,33 @@ fn read_classes(o: &mut Obj<'_>, cov: f64) -> Result<Vec<VehicleClass>> {
     Ok(out)
 }
 
-fn per_year_table(title: &str, limits: &[f64], mgt: &[f64], apm: f64, e_of: impl Fn(f64) -> f64) -> Table {
+fn per_year_table(
+    title: &str,
+    limits: &[f64],
+    mgt: &[f64],
+    apm: f64,
+    e_of: impl Fn(f64) -> f64,
+) -> Table {
     let mut columns = vec![
         Column::new("load", "Load", Q::Force),
         Column::new("exceedance", "Fraction of axles above", Q::Dimensionless),
     ];
     for m in mgt {
-        columns.push(Column::new(&format!("per_year_{m}mgt"), &format!("Per year at {m} MGT"), Q::Dimensionless));
+        columns.push(Column::new(
+            &format!("per_year_{m}mgt"),
+            &format!("Per year at {m} MGT"),
+            Q::Dimensionless,
+        ));
     }
     let rows = limits
         .iter()
         .map(|&f| {
             let e = e_of(f);
             let mut r = vec![Cell::Num(f), Cell::Num(e)];
-            r.extend(mgt.iter().map(|&m| Cell::Num(exceedance::per_year(e, m, apm))));
+            r.extend(
+                mgt.iter()
+                    .map(|&m| Cell::Num(exceedance::per_year(e, m, apm))),
+            );
             r
         })
         .collect();
@@ -95,16 +124,28 @@ fn per_year_table(title: &str, limits: &[f64], mgt: &[f64], apm: f64, e_of: impl
 fn table33_out(key: &str, title: &str, pairs: &[(f64, f64)], mgt: &[f64], apm: f64) -> Table {
     let mut columns = vec![
         Column::new("level_pct", "% level exceeded", Q::Dimensionless),
-        Column::new("axles_between", "Axles between exceedances", Q::Dimensionless),
+        Column::new(
+            "axles_between",
+            "Axles between exceedances",
+            Q::Dimensionless,
+        ),
         Column::new("load", "Vertical wheel/rail load", Q::Force),
     ];
     for m in mgt {
-        columns.push(Column::new(&format!("days_{m}mgt"), &format!("Days between, {m} MGT"), Q::Dimensionless));
+        columns.push(Column::new(
+            &format!("days_{m}mgt"),
+            &format!("Days between, {m} MGT"),
+            Q::Dimensionless,
+        ));
     }
     let rows = exceedance::table33(pairs, mgt, apm)
         .into_iter()
         .map(|r| {
-            let mut v = vec![Cell::Num(100.0 * r.level), Cell::Num(r.axles_between), Cell::Num(r.load_n)];
+            let mut v = vec![
+                Cell::Num(100.0 * r.level),
+                Cell::Num(r.axles_between),
+                Cell::Num(r.load_n),
+            ];
             v.extend(r.days.into_iter().map(Cell::Num));
             v
         })
@@ -125,7 +166,12 @@ pub(super) fn exceedance(mut o: Obj<'_>, sys: System) -> Result<Output> {
     let levels = o
         .q_list("levels", Q::Dimensionless, LEVEL, 40)?
         .unwrap_or_else(|| TABLE3_3_LOADS.iter().map(|p| p.0).collect());
-    let f_max = o.q_or("curve_max_load", Q::Force, Range::new(1.0, 1e8), 140.0 * KIP)?;
+    let f_max = o.q_or(
+        "curve_max_load",
+        Q::Force,
+        Range::new(1.0, 1e8),
+        140.0 * KIP,
+    )?;
     o.finish()?;
     let mix = TrafficMix { classes };
     let mut out = Output::new("exceedance", sys);
@@ -205,7 +251,10 @@ fn read_pairs(o: &mut Obj<'_>) -> Result<Vec<(f64, f64)>> {
         return Ok(TABLE3_3_LOADS.iter().map(|&(e, f)| (e, f * KIP)).collect());
     };
     if arr.len() < 2 || arr.len() > 1000 {
-        return Err(Error::invalid(&path, format!("expected 2 to 1000 rows, found {}", arr.len())));
+        return Err(Error::invalid(
+            &path,
+            format!("expected 2 to 1000 rows, found {}", arr.len()),
+        ));
     }
     let mut pairs = Vec::with_capacity(arr.len());
     for (i, row) in arr.iter().enumerate() {
@@ -214,12 +263,25 @@ fn read_pairs(o: &mut Obj<'_>) -> Result<Vec<(f64, f64)>> {
             serde_json::Value::Array(a) if a.len() == 2 => (&a[0], &a[1]),
             serde_json::Value::Object(m) => match (m.get("level"), m.get("load")) {
                 (Some(a), Some(b)) if m.len() == 2 => (a, b),
-                _ => return Err(Error::invalid(&p, "expected {\"level\": ..., \"load\": ...}")),
+                _ => {
+                    return Err(Error::invalid(
+                        &p,
+                        "expected {\"level\": ..., \"load\": ...}",
+                    ))
+                }
             },
             _ => return Err(Error::invalid(&p, "expected [level, load]")),
         };
-        let e = LEVEL.check(&format!("{p}.level"), quantity_value(lv, Q::Dimensionless, &format!("{p}.level"))?, Q::Dimensionless)?;
-        let f = FORCE.check(&format!("{p}.load"), quantity_value(ld, Q::Force, &format!("{p}.load"))?, Q::Force)?;
+        let e = LEVEL.check(
+            &format!("{p}.level"),
+            quantity_value(lv, Q::Dimensionless, &format!("{p}.level"))?,
+            Q::Dimensionless,
+        )?;
+        let f = FORCE.check(
+            &format!("{p}.load"),
+            quantity_value(ld, Q::Force, &format!("{p}.load"))?,
+            Q::Force,
+        )?;
         pairs.push((e, f));
     }
     for (i, w) in pairs.windows(2).enumerate() {
@@ -259,7 +321,10 @@ pub(super) fn exceedance_table(mut o: Obj<'_>, sys: System) -> Result<Output> {
         title: "Load exceedance table".into(),
         x: Column::new("load", "Vertical wheel/rail load", Q::Force),
         x_data: pairs.iter().map(|p| p.1).collect(),
-        y: vec![(Column::new("level", "Fraction of axles exceeding", Q::Dimensionless), pairs.iter().map(|p| p.0).collect())],
+        y: vec![(
+            Column::new("level", "Fraction of axles exceeding", Q::Dimensionless),
+            pairs.iter().map(|p| p.0).collect(),
+        )],
         log_y: true,
     });
     Ok(out)

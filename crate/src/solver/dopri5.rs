@@ -72,7 +72,8 @@ impl<const N: usize> Step<N> {
         let mut y = [0.0; N];
         for i in 0..N {
             y[i] = self.r[0][i]
-                + th * (self.r[1][i] + th1 * (self.r[2][i] + th * (self.r[3][i] + th1 * self.r[4][i])));
+                + th * (self.r[1][i]
+                    + th1 * (self.r[2][i] + th * (self.r[3][i] + th1 * self.r[4][i])));
         }
         y
     }
@@ -118,16 +119,27 @@ fn attempt<const N: usize, S: Ode<N>>(
 ) -> Stages<N> {
     let k2 = sys.rhs(t + C2 * h, &axpy(y, h, &[(A21, k1)]));
     let k3 = sys.rhs(t + C3 * h, &axpy(y, h, &[(A31, k1), (A32, &k2)]));
-    let k4 = sys.rhs(t + C4 * h, &axpy(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]));
+    let k4 = sys.rhs(
+        t + C4 * h,
+        &axpy(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]),
+    );
     let k5 = sys.rhs(
         t + C5 * h,
         &axpy(y, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
     );
     let k6 = sys.rhs(
         t + h,
-        &axpy(y, h, &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]),
+        &axpy(
+            y,
+            h,
+            &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        ),
     );
-    let y1 = axpy(y, h, &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+    let y1 = axpy(
+        y,
+        h,
+        &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+    );
     let k7 = sys.rhs(t + h, &y1);
     let mut sum = 0.0;
     for i in 0..ne {
@@ -155,7 +167,12 @@ fn make_step<const N: usize>(t: f64, h: f64, y: &[f64; N], s: &Stages<N>) -> Ste
         r[2][i] = bspl;
         r[3][i] = dy - h * k[6][i] - bspl;
         r[4][i] = h
-            * (D1 * k[0][i] + D3 * k[2][i] + D4 * k[3][i] + D5 * k[4][i] + D6 * k[5][i] + D7 * k[6][i]);
+            * (D1 * k[0][i]
+                + D3 * k[2][i]
+                + D4 * k[3][i]
+                + D5 * k[4][i]
+                + D6 * k[5][i]
+                + D7 * k[6][i]);
     }
     Step {
         t0: t,
@@ -275,7 +292,9 @@ pub fn integrate<const N: usize, S: Ode<N>>(
                     let g = g1[k];
                     // after landing on an event, record the side it crossed to
                     *gp = match landed {
-                        Some((kk, before)) if kk == k => -before.signum() * g.abs().max(f64::MIN_POSITIVE),
+                        Some((kk, before)) if kk == k => {
+                            -before.signum() * g.abs().max(f64::MIN_POSITIVE)
+                        }
                         _ => g,
                     };
                 }
@@ -292,7 +311,11 @@ pub fn integrate<const N: usize, S: Ode<N>>(
                 return Ok(stats);
             }
             let fac = (0.9 * st.err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0);
-            h = if last || landed.is_some() { h.max(hh) } else { hh * fac };
+            h = if last || landed.is_some() {
+                h.max(hh)
+            } else {
+                hh * fac
+            };
             if last {
                 break;
             }
@@ -319,8 +342,16 @@ fn locate<const N: usize, S: Ode<N>>(sys: &S, k: usize, step: &Step<N>, g0: f64)
         if (b - a).abs() <= 1e-15 * b.abs().max(1e-9) {
             break;
         }
-        let c = if ga != gb { (a * gb - b * ga) / (gb - ga) } else { 0.5 * (a + b) };
-        let c = if c.is_finite() && c > a && c < b { c } else { 0.5 * (a + b) };
+        let c = if ga != gb {
+            (a * gb - b * ga) / (gb - ga)
+        } else {
+            0.5 * (a + b)
+        };
+        let c = if c.is_finite() && c > a && c < b {
+            c
+        } else {
+            0.5 * (a + b)
+        };
         let gc = sys.event(k, c, &step.dense(c));
         if sign_change(ga, gc) {
             b = c;
@@ -359,7 +390,11 @@ fn initial_step<const N: usize, S: Ode<N>>(
         d1 += (k1[i] / sc(i)).powi(2);
     }
     let (d0, d1) = ((d0 / ne as f64).sqrt(), (d1 / ne as f64).sqrt());
-    let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+    let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
     h0 = h0.min(set.h_max);
     let y1 = axpy(y, h0, &[(1.0, k1)]);
     let k2 = sys.rhs(t + h0, &y1);
@@ -435,7 +470,10 @@ mod tests {
             max_steps: 50,
             ..Default::default()
         };
-        let e = integrate(&Osc(1e4), 0.0, [1.0, 0.0], 1.0, &[], &set, |_| Control::Continue).unwrap_err();
+        let e = integrate(&Osc(1e4), 0.0, [1.0, 0.0], 1.0, &[], &set, |_| {
+            Control::Continue
+        })
+        .unwrap_err();
         assert!(matches!(e, Error::StepBudget { steps: 50, .. }));
     }
 }

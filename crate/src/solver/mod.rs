@@ -3,6 +3,9 @@
 //! fixed step, for cross-checks). Both run under a step budget and return a typed
 //! error instead of running unbounded.
 
+// state arrays are indexed in parallel (y, k1..k7, scales): index loops read best
+#![allow(clippy::needless_range_loop)]
+
 pub mod dopri5;
 pub mod rk4;
 

@@ -18,14 +18,18 @@ pub fn integrate<const N: usize, S: Ode<N>>(
 ) -> Result<Stats> {
     let h = set.h_fixed;
     let needed = ((t_end - t0) / h).ceil() + breakpoints.len() as f64;
-    if !(h > 0.0) || needed > set.max_steps as f64 {
+    if h.is_nan() || h <= 0.0 || needed > set.max_steps as f64 {
         return Err(Error::StepBudget {
             steps: set.max_steps,
             t_s: t0,
             end_s: t_end,
         });
     }
-    let mut bps: Vec<f64> = breakpoints.iter().copied().filter(|b| *b > t0 && *b < t_end).collect();
+    let mut bps: Vec<f64> = breakpoints
+        .iter()
+        .copied()
+        .filter(|b| *b > t0 && *b < t_end)
+        .collect();
     bps.sort_by(f64::total_cmp);
     bps.push(t_end);
     let mut stats = Stats::default();
@@ -46,7 +50,11 @@ pub fn integrate<const N: usize, S: Ode<N>>(
             }
             stats.rhs_evals += 4;
             stats.accepted += 1;
-            let t1 = if seg - (t + hh) < 1e-15 * seg.abs().max(1.0) { seg } else { t + hh };
+            let t1 = if seg - (t + hh) < 1e-15 * seg.abs().max(1.0) {
+                seg
+            } else {
+                t + hh
+            };
             let ctrl = observe(&Step::linear(t, t1, y, y1));
             t = t1;
             y = y1;

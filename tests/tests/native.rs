@@ -1,0 +1,2 @@
+//! The reference tests, natively.
+railimpact_reference_tests::reference_tests!(test);
