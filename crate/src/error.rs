@@ -231,6 +231,9 @@ pub(crate) fn g(x: f64) -> String {
     if !x.is_finite() {
         return format!("{x}");
     }
+    if x == 0.0 {
+        return "0".into();
+    }
     let a = x.abs();
     if a != 0.0 && !(1e-3..1e7).contains(&a) {
         format!("{x:.3e}")

@@ -410,7 +410,7 @@ fn summary_scalars(out: &mut Output, s: &Summary, fst: f64) {
     );
     out.scalar(
         "pulse",
-        "Impact pulse width above static load",
+        "Impact pulse base width (landing or preceding minimum to return to static)",
         Q::Time,
         s.pulse_s,
     );
