@@ -8,7 +8,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::error::Error;
-use crate::output::{suffix, Column, Output};
+use crate::output::{suffix, Cell, Column, Output};
 use crate::units::{Quantity, System};
 
 /// Installs a panic hook that reports panics on the console with their message. No
@@ -47,6 +47,7 @@ fn output_to_js(out: &Output) -> JsValue {
         m.remove("grids");
     }
     let obj = to_js(&json);
+    add_display_meta(&obj, out);
     let series = Object::new();
     for s in &out.series {
         let so = Object::new();
@@ -97,6 +98,72 @@ fn output_to_js(out: &Output) -> JsValue {
         set(&obj, "grids", &grids);
     }
     obj
+}
+
+/// Adds what the page needs to show results in either unit system without running
+/// the scenario again: each `display.values[i]` gets `si` and the column meta of its
+/// quantity, each `display.tables[i]` gets `meta` (one column meta per column) and
+/// `si_rows` (the cells in SI, text cells as they are).
+fn add_display_meta(obj: &JsValue, out: &Output) {
+    let Ok(display) = Reflect::get(obj, &JsValue::from_str("display")) else {
+        return;
+    };
+    if let Ok(values) = Reflect::get(&display, &JsValue::from_str("values")) {
+        let values = Array::from(&values);
+        for (i, s) in out.scalars.iter().enumerate() {
+            let v = values.get(i as u32);
+            if !v.is_object() {
+                continue;
+            }
+            let meta = column_meta(&Column::new(&s.key, &s.label, s.quantity));
+            copy_fields(&meta, &v);
+            set(&v, "si", &num_or_null(s.si));
+        }
+    }
+    if let Ok(tables) = Reflect::get(&display, &JsValue::from_str("tables")) {
+        let tables = Array::from(&tables);
+        for (i, t) in out.tables.iter().enumerate() {
+            let tv = tables.get(i as u32);
+            if !tv.is_object() {
+                continue;
+            }
+            let meta: Array = t.columns.iter().map(column_meta).collect();
+            let rows: Array = t
+                .rows
+                .iter()
+                .map(|r| {
+                    r.iter()
+                        .map(|c| match c {
+                            Cell::Num(x) => num_or_null(*x),
+                            Cell::Text(s) => JsValue::from_str(s),
+                            Cell::Bool(b) => JsValue::from_bool(*b),
+                            Cell::Empty => JsValue::NULL,
+                        })
+                        .collect::<Array>()
+                })
+                .collect();
+            set(&tv, "meta", &meta);
+            set(&tv, "si_rows", &rows);
+        }
+    }
+}
+
+fn copy_fields(from: &JsValue, to: &JsValue) {
+    for k in Object::keys(&Object::from(from.clone())).iter() {
+        if let Ok(v) = Reflect::get(from, &k) {
+            if Reflect::set(to, &k, &v).is_err() {
+                return;
+            }
+        }
+    }
+}
+
+fn num_or_null(x: f64) -> JsValue {
+    if x.is_finite() {
+        JsValue::from_f64(x)
+    } else {
+        JsValue::NULL
+    }
 }
 
 /// `{ key, si_key, label, quantity, unit_us, unit_si, factor_us, factor_si }`:
@@ -171,6 +238,164 @@ pub fn run_scenario_text(text: &str, format: &str) -> Result<String, JsValue> {
 #[wasm_bindgen(js_name = validationRows)]
 pub fn validation_rows() -> JsValue {
     to_js(&crate::validate::rows())
+}
+
+/// The values a preset starts from, SI, so the page can show them next to the inputs
+/// that override them: `[{ key, label, quantity, value, min, max }]`.
+///
+/// * `table4_2_joint`, `table4_2_flat`, `table4_2_flat_empty`: every Table 4-2 row
+///   (the keys of `inputs.vehicle_track`), with its allowed range, then the derived
+///   rows (`derived: true`, no range: they are not inputs);
+/// * `joint50`: the joint excitation rows (`delsm`, `delcsp`, `rj`, `track_span`,
+///   `rail_span`);
+/// * `nominal_joint`: the Jenkins inputs the preset fills in (`jenkins` kind).
+#[wasm_bindgen(js_name = presetValues)]
+pub fn preset_values(name: &str) -> Result<JsValue, JsValue> {
+    use crate::presets::{self, Table42, TABLE42_ROWS};
+    let row = |key: &str, label: &str, q: Quantity, v: f64| serde_json::json!({ "key": key, "label": label, "quantity": q, "value": v });
+    let rows: Vec<serde_json::Value> = match name {
+        "joint50" => {
+            let j = presets::joint50();
+            vec![
+                row(
+                    "delsm",
+                    "DELSM long-wave dip depth",
+                    Quantity::Length,
+                    j.long_dip_m,
+                ),
+                row(
+                    "delcsp",
+                    "DELCSP joint batter depth",
+                    Quantity::Length,
+                    j.batter_m,
+                ),
+                row(
+                    "rj",
+                    "RJ joint stiffness ratio",
+                    Quantity::Dimensionless,
+                    j.stiffness_ratio,
+                ),
+                row(
+                    "track_span",
+                    "Track dip span 5/BETAT",
+                    Quantity::Length,
+                    j.track_span_m(),
+                ),
+                row(
+                    "rail_span",
+                    "Rail (batter) span 5/BETAR",
+                    Quantity::Length,
+                    j.rail_span_m(),
+                ),
+            ]
+        }
+        "nominal_joint" => {
+            let t = presets::table4_2_joint();
+            let j = presets::joint50();
+            let m = crate::scenario::mass_of_weight;
+            vec![
+                row(
+                    "static_wheel_load",
+                    "Static wheel load P0 (FST)",
+                    Quantity::Force,
+                    t.fst,
+                ),
+                row(
+                    "dip_depth",
+                    "Dip depth h (DELSM)",
+                    Quantity::Length,
+                    j.long_dip_m,
+                ),
+                row(
+                    "dip_length",
+                    "Dip span S (5/BETAT)",
+                    Quantity::Length,
+                    j.track_span_m(),
+                ),
+                row(
+                    "unsprung_mass",
+                    "Unsprung mass Mu (MA)",
+                    Quantity::Mass,
+                    t.ma,
+                ),
+                row(
+                    "rail_mass",
+                    "Rail effective mass Me (WRT/g)",
+                    Quantity::Mass,
+                    m(t.wrt),
+                ),
+                row(
+                    "track_mass",
+                    "Track mass Mt ((WRT+WTB)/g)",
+                    Quantity::Mass,
+                    m(t.wrt + t.wtb),
+                ),
+                row(
+                    "contact_stiffness",
+                    "Contact stiffness K_H (KEH)",
+                    Quantity::Stiffness,
+                    t.keh,
+                ),
+                row(
+                    "contact_ref_load",
+                    "Load at which K_H is given (FREF)",
+                    Quantity::Force,
+                    t.fref,
+                ),
+                row(
+                    "track_damping",
+                    "Track damping Ct (CT)",
+                    Quantity::Damping,
+                    t.ct,
+                ),
+            ]
+        }
+        _ => {
+            let t = Table42::preset(name, "preset").map_err(|e| errors_to_js(&e))?;
+            let mut v: Vec<serde_json::Value> = TABLE42_ROWS
+                .iter()
+                .map(|r| {
+                    let mut o = row(
+                        r.key,
+                        r.label,
+                        r.quantity,
+                        t.field(r.key).unwrap_or(f64::NAN),
+                    );
+                    o["min"] = r.range.min.into();
+                    o["max"] = r.range.max.into();
+                    o
+                })
+                .collect();
+            let d = t.derived();
+            for (key, label, q, val) in [
+                ("delzr", "DELZR rail deflection*", Quantity::Length, d.delzr),
+                (
+                    "delzt",
+                    "DELZT tie/ballast deflection*",
+                    Quantity::Length,
+                    d.delzt,
+                ),
+                (
+                    "delzh",
+                    "DELZH contact approach*",
+                    Quantity::Length,
+                    d.delzh,
+                ),
+                (
+                    "ktr",
+                    "KTR track overall stiffness*",
+                    Quantity::Stiffness,
+                    d.ktr,
+                ),
+            ] {
+                let mut o = row(key, label, q, val);
+                o["derived"] = true.into();
+                v.push(o);
+            }
+            v
+        }
+    };
+    Ok(to_js(&rows))
 }
 
 /// The list of scenario kinds with descriptions.
