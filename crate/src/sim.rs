@@ -6,7 +6,9 @@
 
 use crate::error::{Error, Result};
 use crate::model::excitation::Excitation;
-use crate::model::four_dof::{FourDof, Impact, N};
+use crate::model::excitation::Point;
+use crate::model::four_dof::{FourDof, Impact};
+use crate::solver::Ode;
 use crate::solver::dopri5::{self, Step};
 use crate::solver::{rk4, Control, Settings, Stats};
 
@@ -169,7 +171,7 @@ impl PeakTracker {
 
     /// Updates from samples at θ = 1/K … 1 of a whole step, refining an interior maximum.
     #[inline]
-    fn update<const K: usize>(
+    fn update<const N: usize, const K: usize>(
         &mut self,
         step: &Step<N>,
         vals: &[f64; K],
@@ -203,7 +205,7 @@ impl PeakTracker {
 
     /// Updates from samples without refinement.
     #[inline]
-    fn update_coarse<const K: usize>(&mut self, step: &Step<N>, vals: &[f64; K]) {
+    fn update_coarse<const N: usize, const K: usize>(&mut self, step: &Step<N>, vals: &[f64; K]) {
         for (j, v) in vals.iter().enumerate() {
             if *v > self.best {
                 self.best = *v;
@@ -213,7 +215,7 @@ impl PeakTracker {
     }
 
     #[inline]
-    fn observe(&mut self, step: &Step<N>, f: &impl Fn(f64, &[f64; N]) -> f64, refine: bool) {
+    fn observe<const N: usize>(&mut self, step: &Step<N>, f: &impl Fn(f64, &[f64; N]) -> f64, refine: bool) {
         let a = step.t0.max(self.lo);
         let b = step.t1.min(self.hi);
         if b < a {
@@ -255,7 +257,7 @@ impl PeakTracker {
 }
 
 /// Golden-section search for the maximum of `f` on the dense output in [x0, x1].
-fn golden(
+fn golden<const N: usize>(
     step: &Step<N>,
     f: &impl Fn(f64, &[f64; N]) -> f64,
     mut x0: f64,
@@ -288,8 +290,64 @@ fn golden(
     }
 }
 
-/// Runs the model from static equilibrium at t = 0 to `t_end_s`. `gap_s` is the joint
-/// gap passage time (for P1/P2), if any.
+/// What the run needs from an impact model beyond its equations of motion. The last
+/// five states of every model are the quadratures [vehicle, contact, pad, foundation
+/// dissipation, excitation work] (J).
+pub trait ImpactSystem<const N: usize>: Ode<N> {
+    /// Forces and displacements at (t, y).
+    fn sample(&self, t: f64, y: &[f64; N]) -> Sample;
+    /// Mechanical energy at (t, y), J.
+    fn energy(&self, t: f64, y: &[f64; N]) -> f64;
+    /// Static wheel load, N.
+    fn static_load(&self) -> f64;
+    /// Highest linearised angular frequency, rad/s (bounds explicit steps).
+    fn omega_max(&self) -> f64;
+}
+
+/// One instant of an impact run (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Wheel/rail force.
+    pub fwz: f64,
+    /// Rail/tie (tie-plate) force.
+    pub ftr: f64,
+    /// Force into the foundation (tie/ballast for the 4-DOF, ballast/subgrade for the 7-DOF).
+    pub ftt: f64,
+    /// Suspension force at the wheel (spring group, or primary).
+    pub fsusp: f64,
+    /// Geometry error.
+    pub ez: f64,
+    /// Car body, wheelset, rail and tie displacements.
+    pub z: [f64; 4],
+}
+
+impl ImpactSystem<{ crate::model::four_dof::N }> for Impact<'_> {
+    #[inline]
+    fn sample(&self, t: f64, y: &[f64; crate::model::four_dof::N]) -> Sample {
+        let e: Point = self.exc.at(t);
+        let f = self.model.forces(y, &e);
+        Sample {
+            fwz: f.fwz,
+            ftr: f.ftr,
+            ftt: f.ftt,
+            fsusp: f.fkz,
+            ez: e.ez,
+            z: [y[0], y[1], y[2], y[3]],
+        }
+    }
+    fn energy(&self, t: f64, y: &[f64; crate::model::four_dof::N]) -> f64 {
+        self.model.energy(y, &self.exc.at(t))
+    }
+    fn static_load(&self) -> f64 {
+        self.model.fst
+    }
+    fn omega_max(&self) -> f64 {
+        self.model.omega_max
+    }
+}
+
+/// Runs the 4-DOF model from static equilibrium at t = 0 to `t_end_s`. `gap_s` is the
+/// joint gap passage time (for P1/P2), if any.
 pub fn run(
     model: &FourDof,
     exc: &Excitation,
@@ -297,25 +355,36 @@ pub fn run(
     gap_s: Option<f64>,
     rs: &RunSettings,
 ) -> Result<(Summary, Option<History>)> {
+    run_system(&Impact { model, exc }, exc, t_end_s, gap_s, rs)
+}
+
+/// Runs any impact model from static equilibrium at t = 0 to `t_end_s`.
+pub fn run_system<const N: usize, S: ImpactSystem<N>>(
+    sys: &S,
+    exc: &Excitation,
+    t_end_s: f64,
+    gap_s: Option<f64>,
+    rs: &RunSettings,
+) -> Result<(Summary, Option<History>)> {
+
     if !(t_end_s > 0.0 && t_end_s.is_finite()) {
         return Err(Error::invalid(
             "solver.duration",
             "the run must last a positive, finite time",
         ));
     }
-    let sys = Impact { model, exc };
     // keep explicit steps inside the stability region of the stiffest linearised mode
     // (DP5 reaches |hλ| ≈ 3.3 on the imaginary axis, RK4 2.8; measured: 3.2 stays at round-off, 3.4 drifts), so an unexcited interval never
     // lets round-off grow into the tolerance band
     let mut set = rs.solver;
-    if model.omega_max > 0.0 {
-        set.h_max = set.h_max.min(3.0 / model.omega_max);
+    if sys.omega_max() > 0.0 {
+        set.h_max = set.h_max.min(3.0 / sys.omega_max());
     }
     let rs = &RunSettings { solver: set, ..*rs };
     let y0 = [0.0; N];
-    let e0 = model.energy(&y0, &exc.at(0.0));
-    let fwz_of = |t: f64, y: &[f64; N]| model.forces(y, &exc.at(t)).fwz;
-    let ftr_of = |t: f64, y: &[f64; N]| model.forces(y, &exc.at(t)).ftr;
+    let e0 = sys.energy(0.0, &y0);
+    let fwz_of = |t: f64, y: &[f64; N]| sys.sample(t, y).fwz;
+    let ftr_of = |t: f64, y: &[f64; N]| sys.sample(t, y).ftr;
     let mut pk_w = PeakTracker::new(0.0, t_end_s);
     let mut pk_r = PeakTracker::new(0.0, t_end_s);
     let mut pk_t = PeakTracker::new(0.0, t_end_s);
@@ -347,7 +416,7 @@ pub fn run(
         for j in 0..K {
             let t = s.t0 + h * (j + 1) as f64 / K as f64;
             let y = if j + 1 == K { s.y1 } else { s.dense(t) };
-            let f = model.forces(&y, &exc.at(t));
+            let f = sys.sample(t, &y);
             fw[j] = f.fwz;
             fr[j] = f.ftr;
             ft[j] = f.ftt;
@@ -376,8 +445,7 @@ pub fn run(
         while record && next_rec <= s.t1 + 1e-15 && rec_t.len() < max_rec {
             let t = next_rec.min(s.t1);
             let y = s.dense(t);
-            let e = exc.at(t);
-            let f = model.forces(&y, &e);
+            let f = sys.sample(t, &y);
             rec_t.push(t);
             rec_f.push(f.fwz);
             if let Some(h) = hist.as_mut() {
@@ -385,12 +453,12 @@ pub fn run(
                 h.fwz.push(f.fwz);
                 h.ftr.push(f.ftr);
                 h.ftt.push(f.ftt);
-                h.fkz.push(f.fkz);
-                h.zc.push(y[0]);
-                h.za.push(y[1]);
-                h.zr.push(y[2]);
-                h.zt.push(y[3]);
-                h.ez.push(e.ez);
+                h.fkz.push(f.fsusp);
+                h.zc.push(f.z[0]);
+                h.za.push(f.z[1]);
+                h.zr.push(f.z[2]);
+                h.zt.push(f.z[3]);
+                h.ez.push(f.ez);
             }
             next_rec += dt;
         }
@@ -400,23 +468,23 @@ pub fn run(
     let bps = exc.breakpoints(t_end_s, 4_000_000);
     let stats = match rs.method {
         Method::Dopri5 => {
-            dopri5::integrate(&sys, 0.0, y0, t_end_s, &bps, &rs.solver, &mut observer)?
+            dopri5::integrate(sys, 0.0, y0, t_end_s, &bps, &rs.solver, &mut observer)?
         }
-        Method::Rk4 => rk4::integrate(&sys, 0.0, y0, t_end_s, &bps, &rs.solver, &mut observer)?,
+        Method::Rk4 => rk4::integrate(sys, 0.0, y0, t_end_s, &bps, &rs.solver, &mut observer)?,
     };
     if let Some(t0) = airborne_since {
         zero_load.push((t0, stats.t_end));
     }
-    let e_end = model.energy(&y_end, &exc.at(stats.t_end));
+    let e_end = sys.energy(stats.t_end, &y_end);
     let energy = Energy {
-        vehicle_j: y_end[8],
-        contact_j: y_end[9],
-        pad_j: y_end[10],
-        ballast_j: y_end[11],
-        work_j: y_end[12],
+        vehicle_j: y_end[N - 5],
+        contact_j: y_end[N - 4],
+        pad_j: y_end[N - 3],
+        ballast_j: y_end[N - 2],
+        work_j: y_end[N - 1],
         stored_change_j: e_end - e0,
     };
-    let pulse_s = pulse_width(&rec_t, &rec_f, pk_w.t_best, model.fst);
+    let pulse_s = pulse_width(&rec_t, &rec_f, pk_w.t_best, sys.static_load());
     let joint = match (gap_s, pk_p1, pk_p1r) {
         (Some(g), Some(p1), Some(p1r)) => {
             let lo = if p1.t_best.is_finite() {
