@@ -176,6 +176,7 @@ impl Table42 {
             "table4_2_joint" => Ok(table4_2_joint()),
             "table4_2_flat" => Ok(table4_2_flat()),
             "table4_2_flat_empty" => Ok(table4_2_flat_empty()),
+            "table4_3_as_4dof" => Ok(table4_3_as_4dof()),
             _ => Err(Error::invalid(
                 field,
                 format!(
@@ -189,7 +190,12 @@ impl Table42 {
 }
 
 /// Names of the 4-DOF presets.
-pub const TABLE42_PRESETS: [&str; 3] = ["table4_2_joint", "table4_2_flat", "table4_2_flat_empty"];
+pub const TABLE42_PRESETS: [&str; 4] = [
+    "table4_2_joint",
+    "table4_2_flat",
+    "table4_2_flat_empty",
+    "table4_3_as_4dof",
+];
 
 fn lb(x: f64) -> f64 {
     x * LBF
@@ -284,6 +290,42 @@ pub fn table4_2_flat_empty() -> Table42 {
     t
 }
 
+/// The Table 4-3 Amcoach on concrete ties mapped onto the 4-DOF model, for the report's
+/// comparison ("the simple BOEF model tended to overestimate the peak impact loads"):
+/// WCAR as printed with four secondary spring groups (KZ = KZ2/2 per side, no
+/// snubbing), MA, KEH = KH·FST^(1/3) and KRR at FST = 16,000 lb, WTB = WTIE + WB,
+/// KTT = KTT and KB in series (so the track is the measured 650,000 lb/in), CT = CTT and
+/// CB in series, CR = CRE with symmetric damping, CH = CHM.
+pub fn table4_3_as_4dof() -> Table42 {
+    let series = |a: f64, b: f64| a * b / (a + b);
+    let fst = lb(16_000.0);
+    Table42 {
+        wcar: lb(0.1005e6),
+        wtrf: lb(0.3050e4),
+        wsf: lb(0.1890e4),
+        waxle: lb(0.2050e4),
+        whl: lb(0.7100e3),
+        wrt: lb(0.7950e2),
+        wtb: lb(0.5510e3 + 0.1913e4),
+        kz: lb_in(0.5 * 0.3700e4),
+        keh: 0.3022e6 * LB_PER_IN / LBF.cbrt() * fst.cbrt(),
+        krr: lb_in(0.7853e7),
+        ktt: lb_in(series(0.2040e7, 0.1087e7)),
+        fsnub: 0.0,
+        ch: lb_s_in(0.2510e3),
+        cr: lb_s_in(0.5050e3),
+        cr_extension_ratio: 1.0,
+        ct: lb_s_in(series(0.6830e3, 0.1393e4)),
+        lba: inch(46.0),
+        gauge: inch(59.5),
+        rwhl: inch(18.0),
+        eirail: 0.2490e10 * LBF * INCH * INCH,
+        ma: 0.3731e1 * LB_S2_PER_IN,
+        fst,
+        fref: fst,
+    }
+}
+
 /// Table 4-2 derived rows as printed, both columns: (DELZR in, DELZT in, DELZH in,
 /// KTR lb/in), for validation against [`Table42::derived`].
 pub const TABLE42_PRINTED_DERIVED: [(f64, f64, f64, f64); 2] = [
@@ -299,6 +341,22 @@ pub fn joint50() -> crate::formulas::joint::JointGeometry {
         beta_t_per_m: 0.0208 / INCH,
         beta_r_per_m: 0.1080 / INCH,
         stiffness_ratio: 0.75,
+    }
+}
+
+/// The battered engine burn of Section 5.2 (Fig 5-5): 0.090 in deep over about 60 in,
+/// read as Eqs 29-33's joint-like shape (the text: older burns "showed long-wavelength
+/// dips on the order of 60 in. that resembled dipped rail joints") — a 60 in cusped dip
+/// of 0.075 in plus the burn itself, 0.015 in over 6.5 in ("the wheel drops 0.015 to
+/// 0.018 in. in a span of 6 to 7 in.", Section 5.1), centred together, no stiffness
+/// change (R_j = 1).
+pub fn engine_burn() -> crate::formulas::joint::JointGeometry {
+    crate::formulas::joint::JointGeometry {
+        long_dip_m: inch(0.075),
+        batter_m: inch(0.015),
+        beta_t_per_m: 5.0 / inch(60.0),
+        beta_r_per_m: 5.0 / inch(6.5),
+        stiffness_ratio: 1.0,
     }
 }
 

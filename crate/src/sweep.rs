@@ -7,7 +7,7 @@ use crate::error::{Error, Result};
 use crate::formulas::flat::{self, FlatShape};
 use crate::formulas::joint::JointGeometry;
 use crate::model::excitation::{Excitation, Source};
-use crate::model::four_dof::FourDof;
+use crate::model::Model;
 use crate::sim::{self, RunSettings, Summary};
 
 /// Lead time before the flat first touches the rail, s (shows the static state).
@@ -49,7 +49,7 @@ impl FlatSpec {
 
 /// One flat impact.
 pub fn flat_impact(
-    model: &FourDof,
+    model: &Model,
     flat: &FlatSpec,
     speed_m_s: f64,
     post_s: f64,
@@ -62,12 +62,14 @@ pub fn flat_impact(
         keep_history: false,
         ..*rs
     };
-    sim::run(model, &exc, flat.duration(speed_m_s, post_s), None, &rs).map(|r| r.0)
+    model
+        .run(&exc, flat.duration(speed_m_s, post_s), None, &rs)
+        .map(|r| r.0)
 }
 
 /// One flat impact with the force history recorded (for the pulse width).
 pub fn flat_impact_recorded(
-    model: &FourDof,
+    model: &Model,
     flat: &FlatSpec,
     speed_m_s: f64,
     rs: &RunSettings,
@@ -77,19 +79,14 @@ pub fn flat_impact_recorded(
         record: true,
         ..*rs
     };
-    sim::run(
-        model,
-        &exc,
-        flat.duration(speed_m_s, FLAT_POST_S),
-        None,
-        &rs,
-    )
-    .map(|r| r.0)
+    model
+        .run(&exc, flat.duration(speed_m_s, FLAT_POST_S), None, &rs)
+        .map(|r| r.0)
 }
 
 /// One joint passage: from the start of the long dip to 40 ms after the gap.
 pub fn joint_passage(
-    model: &FourDof,
+    model: &Model,
     geom: &JointGeometry,
     speed_m_s: f64,
     rs: &RunSettings,
@@ -102,7 +99,7 @@ pub fn joint_passage(
         }],
     };
     let gap = geom.gap_m() / speed_m_s;
-    sim::run(model, &exc, gap + 40e-3, Some(gap), rs)
+    model.run(&exc, gap + 40e-3, Some(gap), rs)
 }
 
 /// A grid cell of the flat sweep.
@@ -115,7 +112,7 @@ pub struct Cell {
 
 /// The flat length × speed grid: `cells[i_len * speeds.len() + i_speed]`.
 pub fn flat_grid(
-    model: &FourDof,
+    model: &Model,
     shape: FlatShape,
     radius_m: f64,
     lengths_m: &[f64],
@@ -160,7 +157,7 @@ pub struct Liftoff {
 /// The lowest speed in [v_lo, v_hi] at which the wheel loses contact: scanned on
 /// `n_scan` speeds, then bisected to `tol_m_s`.
 pub fn liftoff_speed(
-    model: &FourDof,
+    model: &Model,
     flat: &FlatSpec,
     v_lo: f64,
     v_hi: f64,

@@ -105,6 +105,7 @@ pub fn closed_form_rows() -> Vec<Row> {
 pub fn rows() -> Vec<Row> {
     let mut rows = closed_form_rows();
     dynamic_rows(&mut rows);
+    seven_dof_rows(&mut rows);
     rows
 }
 
@@ -135,6 +136,7 @@ fn push_or_fail(
 pub fn dynamic_rows(rows: &mut Vec<Row>) {
     use crate::formulas::flat::FlatShape;
     use crate::model::four_dof::{FourDof, V_EPS_DEFAULT};
+    use crate::model::Model;
     use crate::sim::RunSettings;
     use crate::sweep::{self, FlatSpec};
     use crate::units::MPH;
@@ -142,9 +144,11 @@ pub fn dynamic_rows(rows: &mut Vec<Row>) {
     let rs = RunSettings::default();
     // Joint No. 50, loaded hopper, 65 mph (Section 4.2, Fig 4-6)
     let joint_reading = "Table 4-2 joint column, Joint No. 50 (Eqs 29-35), 4-DOF model (Table 4-1 as in NOTES.md), P2 after a zero-phase 200 Hz low-pass";
-    let joint = FourDof::new(&presets::table4_2_joint(), true, V_EPS_DEFAULT).and_then(|m| {
-        sweep::joint_passage(&m, &presets::joint50(), 65.0 * MPH, &rs).map(|r| (m, r.0))
-    });
+    let joint = FourDof::new(&presets::table4_2_joint(), true, V_EPS_DEFAULT)
+        .map(Model::Four)
+        .and_then(|m| {
+            sweep::joint_passage(&m, &presets::joint50(), 65.0 * MPH, &rs).map(|r| (m, r.0))
+        });
     match joint {
         Ok((m, s)) => {
             let gap = presets::joint50().gap_m() / (65.0 * MPH);
@@ -237,18 +241,20 @@ pub fn dynamic_rows(rows: &mut Vec<Row>) {
     let loaded = presets::table4_2_flat();
     let flat_reading = "empty car: FST = 8,000 lb, WCAR = 8·FST − 22,400 lb, other rows from the flat column (docs/MODEL.md); BR rounded flat depth L²/16R, R = 18 in";
     let r = empty.rwhl;
-    match FourDof::new(&empty, false, V_EPS_DEFAULT).and_then(|m| {
-        sweep::flat_impact_recorded(
-            &m,
-            &FlatSpec {
-                shape: FlatShape::Rounded,
-                length_m: INCH,
-                radius_m: r,
-            },
-            55.0 * MPH,
-            &rs,
-        )
-    }) {
+    match FourDof::new(&empty, false, V_EPS_DEFAULT)
+        .map(Model::Four)
+        .and_then(|m| {
+            sweep::flat_impact_recorded(
+                &m,
+                &FlatSpec {
+                    shape: FlatShape::Rounded,
+                    length_m: INCH,
+                    radius_m: r,
+                },
+                55.0 * MPH,
+                &rs,
+            )
+        }) {
         Ok(s) => {
             rows.push(Row::new(
                 "flat1in_empty_55mph_peak",
@@ -293,23 +299,25 @@ pub fn dynamic_rows(rows: &mut Vec<Row>) {
             "Zero-load speed, {l_in} in rounded flat, {} car (Section 4.3)",
             if is_loaded { "loaded" } else { "empty" }
         );
-        let res = FourDof::new(t, false, V_EPS_DEFAULT).and_then(|m| {
-            let spec = FlatSpec {
-                shape: FlatShape::Rounded,
-                length_m: l_in * INCH,
-                radius_m: t.rwhl,
-            };
-            sweep::liftoff_speed(
-                &m,
-                &spec,
-                2.0 * MPH,
-                120.0 * MPH,
-                60,
-                0.05 * MPH,
-                &rs,
-                &mut || true,
-            )
-        });
+        let res = FourDof::new(t, false, V_EPS_DEFAULT)
+            .map(Model::Four)
+            .and_then(|m| {
+                let spec = FlatSpec {
+                    shape: FlatShape::Rounded,
+                    length_m: l_in * INCH,
+                    radius_m: t.rwhl,
+                };
+                sweep::liftoff_speed(
+                    &m,
+                    &spec,
+                    2.0 * MPH,
+                    120.0 * MPH,
+                    60,
+                    0.05 * MPH,
+                    &rs,
+                    &mut || true,
+                )
+            });
         let v = res.and_then(|l| {
             l.critical_m_s
                 .map(|v| v / MPH)
@@ -514,4 +522,153 @@ fn wave_rows(rows: &mut Vec<Row>) {
         0.01,
         "I/A ≈ 6.2 in² for 131 lb/yd worn rail (NOTES.md)",
     ));
+}
+
+/// The 7-DOF concrete-tie rows (Sections 4.1, 5.1, 5.2; Table 4-3).
+pub fn seven_dof_rows(rows: &mut Vec<Row>) {
+    use crate::formulas::tie_modes;
+    use crate::model::excitation::{Excitation, Source};
+    use crate::model::four_dof::{FourDof, V_EPS_DEFAULT};
+    use crate::model::seven_dof::{amcoach, SevenDof};
+    use crate::model::Model;
+    use crate::sim::RunSettings;
+    use crate::units::{LB_PER_IN, MPH};
+    let kip = 1000.0 * LBF;
+    let t = amcoach();
+    let tau = std::f64::consts::TAU;
+    rows.push(Row::new(
+        "table4_3_track_stiffness",
+        "Track stiffness: KRR, KTT, KB in series vs the measured 650,000 lb/in (Section 5)",
+        650_000.0,
+        t.track_stiffness() / LB_PER_IN,
+        "lb/in",
+        0.01,
+        "the pad, tie/ballast and ballast springs of Table 4-3 act in series under the wheel",
+    ));
+    let wheel = (t.wcar + 2.0 * t.wtrf + 4.0 * t.wsf + 4.0 * t.waxle + 8.0 * t.whl) / 8.0;
+    rows.push(Row::new(
+        "table4_3_wheel_load",
+        "Nominal wheel load from the Table 4-3 weights / 8 wheels (Section 5: 16,000 lb)",
+        16_000.0,
+        wheel / LBF,
+        "lb",
+        0.01,
+        "(WCAR + 2 WTRF + 4 WSF + 4 WAXLE + 8 WHL) / 8",
+    ));
+    rows.push(Row::new(
+        "tie_mode4_1033hz",
+        "4th tie bending mode from the average rigidity of modes 1-3 (Section 4.1: 1033 Hz)",
+        1033.0,
+        tie_modes::fourth_mode_from_first_three([679.0, 2098.0, 3977.0]) / tau,
+        "Hz",
+        0.01,
+        "Eq 27 with β_nL from Eq 23; OMEGA3 read as 3977 rad/s (633 Hz, Fig 4-3)",
+    ));
+    let xi = tie_modes::rail_seat_from_phi1(0.147).unwrap_or(f64::NAN);
+    let r = tie_modes::beta_l_roots(2);
+    rows.push(Row::new(
+        "tie_phild2_from_phild1",
+        "φ2 at the rail seat where φ1 = PHILD1 = 0.147 (Eq 22) vs PHILD2 = 0.8491",
+        0.8491,
+        tie_modes::shape(r[1], xi).abs(),
+        "",
+        0.01,
+        "PHILD_n read as the free-free mode shape φ_n(L_o) normalised by Eq 24a; both printed values agree on one rail seat, L_o/L_t = 0.206",
+    ));
+    let m7 = match SevenDof::new(&t, V_EPS_DEFAULT) {
+        Ok(m) => m,
+        Err(e) => {
+            rows.push(Row::failed(
+                "engine_burn_120mph_peak",
+                "engine burn peak",
+                66.0,
+                "kip",
+                0.15,
+                &e,
+            ));
+            return;
+        }
+    };
+    // first tie bending mode in track (Fig 4-2: 108 Hz in the laboratory, 154 Hz in track)
+    let md = crate::model::modes::modes_7dof(&m7);
+    let tie1 = md
+        .iter()
+        .max_by(|a, b| a.shape[7].abs().total_cmp(&b.shape[7].abs()))
+        .map(|m| m.frequency_hz)
+        .unwrap_or(f64::NAN);
+    let row = Row::new(
+        "tie_mode1_in_track",
+        "First tie bending mode in track (Section 4.1: 154 Hz; 108 Hz free-free)",
+        154.0,
+        tie1,
+        "Hz",
+        0.15,
+        "linearised 7-DOF mode dominated by the first tie mode",
+    );
+    rows.push(row.known_miss(
+        "with support only at the rail seat (the report's own mode-acceleration assumption) and φ1(L_o) = 0.147 near the mode's node, pad and ballast add little to the first mode; the measured shift needs ballast support along the tie, which the model omits",
+    ));
+    let burn = crate::presets::engine_burn();
+    let v = 120.0 * MPH;
+    let exc = Excitation {
+        speed_m_s: v,
+        sources: vec![Source::Joint {
+            geom: burn,
+            start_m: 0.0,
+        }],
+    };
+    let dur = burn.track_span_m() / v + 30e-3;
+    let rs = RunSettings {
+        record: false,
+        ..Default::default()
+    };
+    let reading = "7-DOF model (docs/MODEL.md), Table 4-3 Amcoach, engine burn read as a 60 in cusped dip of 0.075 in plus the 0.015 in × 6.5 in burn (Eqs 29-33 shape)";
+    let p7 = Model::Seven(m7).run(&exc, dur, None, &rs).map(|r| r.0);
+    match &p7 {
+        Ok(s) => {
+            rows.push(Row::new(
+                "engine_burn_120mph_peak",
+                "Battered engine burn, passenger car, 120 mph: peak (Section 5.2)",
+                66.0,
+                s.peak_fwz_n / kip,
+                "kip",
+                0.15,
+                reading,
+            ));
+            rows.push(Row::new(
+                "engine_burn_120mph_impact_factor",
+                "Battered engine burn, 120 mph: impact factor (Section 5.2)",
+                4.1,
+                s.peak_fwz_n / m7.fst,
+                "",
+                0.15,
+                reading,
+            ));
+        }
+        Err(e) => rows.push(Row::failed(
+            "engine_burn_120mph_peak",
+            "engine burn peak",
+            66.0,
+            "kip",
+            0.15,
+            e,
+        )),
+    }
+    let p4 = FourDof::new(&crate::presets::table4_3_as_4dof(), true, V_EPS_DEFAULT)
+        .and_then(|m| Model::Four(m).run(&exc, dur, None, &rs).map(|r| r.0));
+    if let (Ok(a), Ok(b)) = (&p7, &p4) {
+        rows.push(Row::new(
+            "engine_burn_4dof_over_7dof",
+            "4-DOF peak above the 7-DOF peak on the same concrete-tie case (Section 4.1): 1 = yes",
+            1.0,
+            if b.peak_fwz_n > a.peak_fwz_n {
+                1.0
+            } else {
+                0.0
+            },
+            "",
+            0.0,
+            "4-DOF with Table 4-3 mapped onto Table 4-2 rows (preset table4_3_as_4dof)",
+        ));
+    }
 }

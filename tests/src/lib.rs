@@ -5,6 +5,7 @@
 
 use railimpact::formulas::flat::FlatShape;
 use railimpact::model::four_dof::{FourDof, V_EPS_DEFAULT};
+use railimpact::model::Model;
 use railimpact::presets;
 use railimpact::scenario;
 use railimpact::sim::{Method, RunSettings};
@@ -37,7 +38,10 @@ macro_rules! reference_tests {
             energy_balance_within_one_percent,
             snubber_regularisation_does_not_matter,
             damped_single_dof_matches_closed_form,
-            scenario_examples_run
+            scenario_examples_run,
+            seven_dof_static_equilibrium_and_energy,
+            seven_dof_engine_burn_and_four_dof_comparison,
+            seven_dof_converges_with_tolerance
         );
     };
     (@each $attr:meta; $($name:ident),*) => {
@@ -261,7 +265,9 @@ pub fn bad_input_names_field_unit_and_range() {
 }
 
 fn joint50(v_mph: f64) -> railimpact::sim::JointPeaks {
-    let m = FourDof::new(&presets::table4_2_joint(), true, V_EPS_DEFAULT).unwrap();
+    let m = FourDof::new(&presets::table4_2_joint(), true, V_EPS_DEFAULT)
+        .map(Model::Four)
+        .unwrap();
     let (s, _) = sweep::joint_passage(
         &m,
         &presets::joint50(),
@@ -316,7 +322,9 @@ pub fn joint50_rises_monotonically_with_speed() {
 /// 1 in rounded flat, empty car, 55 mph: ≈ 30 kip within 10 %, pulse ≈ 1 ms, zero load.
 pub fn empty_car_one_inch_flat() {
     let t = presets::table4_2_flat_empty();
-    let m = FourDof::new(&t, false, V_EPS_DEFAULT).unwrap();
+    let m = FourDof::new(&t, false, V_EPS_DEFAULT)
+        .map(Model::Four)
+        .unwrap();
     let spec = FlatSpec {
         shape: FlatShape::Rounded,
         length_m: INCH,
@@ -376,7 +384,7 @@ pub fn validate_command_rows_all_pass_or_are_known_misses() {
         assert!(r.computed_value.is_finite(), "{}", r.id);
     }
     assert!(validate::all_pass(&rows));
-    assert_eq!(rows.iter().filter(|r| r.expected_miss).count(), 3);
+    assert_eq!(rows.iter().filter(|r| r.expected_miss).count(), 4);
 }
 
 /// The all-zero state is an exact equilibrium (Table 4-1 with NOTES.md's readings).
@@ -413,7 +421,9 @@ pub fn static_state_is_equilibrium_under_every_preset() {
 
 /// Halving rtol changes the peaks by under 0.5 % at the defaults.
 pub fn halving_tolerance_changes_peaks_under_half_percent() {
-    let m = FourDof::new(&presets::table4_2_joint(), true, V_EPS_DEFAULT).unwrap();
+    let m = FourDof::new(&presets::table4_2_joint(), true, V_EPS_DEFAULT)
+        .map(Model::Four)
+        .unwrap();
     let mut a = RunSettings::default();
     let mut b = a;
     b.solver.rtol = 0.5 * a.solver.rtol;
@@ -430,7 +440,9 @@ pub fn halving_tolerance_changes_peaks_under_half_percent() {
     assert!((ja.p1_n / jb.p1_n - 1.0).abs() < 0.005);
     assert!((ja.p2_n / jb.p2_n - 1.0).abs() < 0.005);
     let t = presets::table4_2_flat();
-    let mf = FourDof::new(&t, false, V_EPS_DEFAULT).unwrap();
+    let mf = FourDof::new(&t, false, V_EPS_DEFAULT)
+        .map(Model::Four)
+        .unwrap();
     for (l, v) in [(1.0, 30.0), (2.0, 60.0), (3.0, 20.0)] {
         let spec = FlatSpec {
             shape: FlatShape::Rounded,
@@ -452,7 +464,9 @@ pub fn halving_tolerance_changes_peaks_under_half_percent() {
 /// Fixed-step RK4 (2 µs, and 1 µs) agrees with the adaptive solver within 0.5 %.
 pub fn rk4_and_dopri5_agree() {
     let t = presets::table4_2_flat_empty();
-    let m = FourDof::new(&t, false, V_EPS_DEFAULT).unwrap();
+    let m = FourDof::new(&t, false, V_EPS_DEFAULT)
+        .map(Model::Four)
+        .unwrap();
     let spec = FlatSpec {
         shape: FlatShape::Rounded,
         length_m: 2.0 * INCH,
@@ -538,8 +552,12 @@ pub fn snubber_regularisation_does_not_matter() {
         length_m: 2.0 * INCH,
         radius_m: t.rwhl,
     };
-    let a = FourDof::new(&t, false, V_EPS_DEFAULT).unwrap();
-    let b = FourDof::new(&t, false, 0.2 * V_EPS_DEFAULT).unwrap();
+    let a = FourDof::new(&t, false, V_EPS_DEFAULT)
+        .map(Model::Four)
+        .unwrap();
+    let b = FourDof::new(&t, false, 0.2 * V_EPS_DEFAULT)
+        .map(Model::Four)
+        .unwrap();
     let rs = RunSettings::default();
     let pa = sweep::flat_impact(&a, &spec, 30.0 * MPH, sweep::FLAT_POST_S, &rs)
         .unwrap()
@@ -671,3 +689,76 @@ pub const EXAMPLES: &[(&str, &str)] = &[
         include_str!("../../examples/modes_loaded.json"),
     ),
 ];
+
+/// The 7-DOF static state is an exact equilibrium, and its energy balance closes within
+/// 1 % for a flat, a joint-like rail defect and a rail profile.
+pub fn seven_dof_static_equilibrium_and_energy() {
+    use railimpact::model::excitation::Excitation;
+    use railimpact::model::seven_dof::{amcoach, freight_on_concrete, Impact7, SevenDof, N, NQ};
+    use railimpact::solver::Ode;
+    for t in [amcoach(), freight_on_concrete()] {
+        let m = SevenDof::new(&t, V_EPS_DEFAULT).unwrap();
+        let exc = Excitation {
+            speed_m_s: 30.0,
+            sources: vec![],
+        };
+        let d = Impact7 {
+            model: &m,
+            exc: &exc,
+        }
+        .rhs(0.0, &[0.0; N]);
+        assert!(d[NQ..2 * NQ].iter().all(|a| a.abs() < 1e-8), "{d:?}");
+        let (s, _) = Model::Seven(m)
+            .run(&exc, 0.05, None, &RunSettings::default())
+            .unwrap();
+        assert!(
+            (s.peak_fwz_n / t.fst - 1.0).abs() < 1e-9,
+            "{}",
+            s.peak_fwz_n / t.fst
+        );
+    }
+    for exc in [
+        json!([{"type": "flat", "shape": "rounded", "length": "2 in"}]),
+        json!([{"type": "joint", "preset": "engine_burn"}]),
+        json!([{"type": "profile", "source": "rail", "x_unit": "in", "y_unit": "in", "points": [[0, 0], [10, -0.02], [20, 0.0], [30, -0.01], [40, 0]]}]),
+    ] {
+        let out = run(
+            json!({"version": 1, "kind": "impact", "inputs": {"model": "7dof", "speed": "80 mph", "history": false, "excitations": exc}}),
+        );
+        let err = out.get("energy_balance_error").unwrap();
+        assert!(err < 0.01, "7-DOF energy balance {err}");
+    }
+}
+
+/// Section 5.2: the battered engine burn at 120 mph under the passenger car gives about
+/// 66 kip, impact factor 4.1 (within 15 %), and the 4-DOF model on the same track gives
+/// more (Section 4.1: the simple model overestimates on concrete ties).
+pub fn seven_dof_engine_burn_and_four_dof_comparison() {
+    let seven = run(
+        json!({"version": 1, "kind": "impact", "inputs": {"model": "7dof", "speed": "120 mph", "history": false,
+        "excitations": [{"type": "joint", "preset": "engine_burn"}]}}),
+    );
+    let p7 = seven.get("peak_wheel_rail").unwrap() / KIP;
+    assert!((p7 / 66.0 - 1.0).abs() <= 0.15, "{p7}");
+    assert!((seven.get("impact_factor").unwrap() / 4.1 - 1.0).abs() <= 0.15);
+    let four = run(
+        json!({"version": 1, "kind": "impact", "inputs": {"model": "4dof", "speed": "120 mph", "history": false,
+        "vehicle_track": {"preset": "table4_3_as_4dof"}, "excitations": [{"type": "joint", "preset": "engine_burn"}]}}),
+    );
+    assert!(four.get("peak_wheel_rail").unwrap() / KIP > p7);
+    // the energy split is reported like Table 5-1
+    assert!(
+        seven.get("energy_vehicle").unwrap() >= 0.0 && seven.get("energy_track").unwrap() > 0.0
+    );
+}
+
+/// Halving rtol changes the 7-DOF peak by under 0.5 %.
+pub fn seven_dof_converges_with_tolerance() {
+    let doc = |rtol: f64| {
+        json!({"version": 1, "kind": "impact", "inputs": {"model": "7dof", "speed": "90 mph", "history": false,
+        "solver": {"rtol": rtol}, "excitations": [{"type": "flat", "shape": "rounded", "length": "2 in"}]}})
+    };
+    let a = run(doc(1e-6)).get("peak_wheel_rail").unwrap();
+    let b = run(doc(5e-7)).get("peak_wheel_rail").unwrap();
+    assert!((a / b - 1.0).abs() < 0.005, "{a} {b}");
+}

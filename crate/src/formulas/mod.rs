@@ -5,4 +5,5 @@ pub mod flat;
 pub mod hertz;
 pub mod jenkins;
 pub mod joint;
+pub mod tie_modes;
 pub mod waves;

@@ -365,8 +365,10 @@ pub(super) fn flat_geometry(mut o: Obj<'_>, sys: System) -> Result<Output> {
 
 /// Reads a joint (Joint No. 50 preset plus overrides of each row).
 pub fn joint_geometry_inputs(o: &mut Obj<'_>) -> Result<joint::JointGeometry> {
-    o.choice("preset", &["joint50"], "joint50")?;
-    let j = presets::joint50();
+    let j = match o.choice("preset", &["joint50", "engine_burn"], "joint50")? {
+        "engine_burn" => presets::engine_burn(),
+        _ => presets::joint50(),
+    };
     let g = joint::JointGeometry {
         long_dip_m: o.q_or("delsm", Q::Length, Range::new(0.0, 0.2), j.long_dip_m)?,
         batter_m: o.q_or("delcsp", Q::Length, Range::new(0.0, 0.05), j.batter_m)?,

@@ -11,16 +11,20 @@ use crate::formulas::joint::JointGeometry;
 use crate::input::{quantity_value, Obj, Range};
 use crate::model::excitation::{Excitation, Source};
 use crate::model::four_dof::{FourDof, V_EPS_DEFAULT};
-use crate::model::modes;
 use crate::model::profile::{Interp, Profile, MAX_POINTS};
+use crate::model::seven_dof::{SevenDof, Table43};
+use crate::model::Model;
 use crate::output::{Cell, Column, Grid, Output, Series, Table};
 use crate::presets::Table42;
-use crate::sim::{self, Method, RunSettings, Summary};
+use crate::sim::{Method, RunSettings, Summary};
 use crate::solver::Settings;
 use crate::sweep::{self, FlatSpec};
 use crate::units::{parse_quantity, Quantity as Q, System, INCH, KIP, MPH};
 
 const SPEED: Range = Range::new(0.01, 150.0);
+
+/// The 7-DOF reconstruction (docs/MODEL.md).
+const SEVEN_DOF_READING: &str = "7-DOF model (Section 4.1) as reconstructed in docs/MODEL.md: one side of one truck, primary and bearing in series, far wheel on smooth track, tie bending modes at the rail seat (φ_n(L_o) from Table 4-3, φ3-4 and ω4 reconstructed), pad clip holding up to FTRUP in tension";
 
 /// Readings every time-domain result depends on.
 const MODEL_READINGS: [&str; 4] = [
@@ -29,6 +33,50 @@ const MODEL_READINGS: [&str; 4] = [
     "Coulomb snubbing regularised as FSNUB·u/√(1+u²), u = ṡ/v_eps, v_eps = 0.1 in/s by default (results insensitive to v_eps: tested)",
     "Table 4-2 flat column FSNUB read as 2,310 lb (printed .2310E+6)",
 ];
+
+/// The vehicle/track table of either model.
+#[derive(Debug, Clone, Copy)]
+pub enum VehicleTable {
+    Four(Table42),
+    Seven(Table43),
+}
+
+impl VehicleTable {
+    /// Wheel radius, m.
+    pub fn rwhl(&self) -> f64 {
+        match self {
+            VehicleTable::Four(t) => t.rwhl,
+            VehicleTable::Seven(t) => t.rwhl,
+        }
+    }
+
+    /// Builds the model (`joint` selects the 4-DOF joint suspension geometry).
+    pub fn build(&self, joint: bool, v_eps: f64) -> Result<Model> {
+        match self {
+            VehicleTable::Four(t) => FourDof::new(t, joint, v_eps).map(Model::Four),
+            VehicleTable::Seven(t) => SevenDof::new(t, v_eps).map(Model::Seven),
+        }
+    }
+}
+
+/// Reads `model` ("4dof" | "7dof") and the matching `vehicle_track`; the 7-DOF default
+/// is the Table 4-3 Amcoach.
+pub fn vehicle_for_model(o: &mut Obj<'_>, default_4dof: &str) -> Result<VehicleTable> {
+    match o.choice("model", &["4dof", "7dof"], "4dof")? {
+        "7dof" => match o.obj_opt("vehicle_track")? {
+            None => Ok(VehicleTable::Seven(crate::model::seven_dof::amcoach())),
+            Some(mut vt) => {
+                let field = vt.path_of("preset");
+                let name = vt.str_opt("preset")?.unwrap_or("table4_3_amcoach");
+                let mut t = Table43::preset(name, &field)?;
+                t.apply_overrides(&mut vt)?;
+                vt.finish()?;
+                Ok(VehicleTable::Seven(t))
+            }
+        },
+        _ => vehicle_track(o, default_4dof).map(VehicleTable::Four),
+    }
+}
 
 /// The vehicle/track parameters of a time-domain scenario: a Table 4-2 preset plus
 /// overrides of any row.
@@ -98,27 +146,27 @@ pub fn solver_inputs(o: &mut Obj<'_>, rtol_default: f64) -> Result<SolverInputs>
 
 /// A parsed impact scenario.
 pub struct ImpactScenario {
-    pub table: Table42,
-    pub model: FourDof,
+    pub rwhl: f64,
+    pub model: Model,
     pub exc: Excitation,
     pub duration_s: f64,
     pub gap_s: Option<f64>,
     pub run: RunSettings,
 }
 
-fn flat_source(e: &mut Obj<'_>, t: &Table42, speed: f64) -> Result<(Source, f64)> {
+fn flat_source(e: &mut Obj<'_>, rwhl: f64, speed: f64) -> Result<(Source, f64)> {
     let shape = match e.choice("shape", &["rounded", "fresh"], "rounded")? {
         "fresh" => FlatShape::Fresh,
         _ => FlatShape::Rounded,
     };
-    let (l, d) = flat_size(e, shape, t.rwhl)?;
+    let (l, d) = flat_size(e, shape, rwhl)?;
     let start = e.q_or(
         "start",
         Q::Length,
         Range::new(0.0, 1e4),
         speed * sweep::FLAT_LEAD_S,
     )?;
-    let circ = std::f64::consts::TAU * t.rwhl;
+    let circ = std::f64::consts::TAU * rwhl;
     let period = if e.bool_or("repeat", false)? {
         Some(circ)
     } else {
@@ -129,7 +177,7 @@ fn flat_source(e: &mut Obj<'_>, t: &Table42, speed: f64) -> Result<(Source, f64)
             shape,
             length_m: l,
             depth_m: d,
-            radius_m: t.rwhl,
+            radius_m: rwhl,
             start_m: start,
             period_m: period,
         },
@@ -241,7 +289,7 @@ fn first_content_line(text: &str) -> usize {
         .unwrap_or(0)
 }
 
-fn profile_source(e: &mut Obj<'_>, t: &Table42) -> Result<(Source, f64)> {
+fn profile_source(e: &mut Obj<'_>, rwhl: f64) -> Result<(Source, f64)> {
     let src = e.choice("source", &["wheel", "rail"], "wheel")?;
     let interp = match e.choice("interpolation", &["linear", "spline"], "linear")? {
         "spline" => Interp::Spline,
@@ -254,7 +302,7 @@ fn profile_source(e: &mut Obj<'_>, t: &Table42) -> Result<(Source, f64)> {
             "circumference",
             Q::Length,
             Range::new(0.1, 20.0),
-            std::f64::consts::TAU * t.rwhl,
+            std::f64::consts::TAU * rwhl,
         )?;
         (Some(c), pts.first().map(|p| p.0).unwrap_or(0.0))
     } else {
@@ -277,7 +325,6 @@ fn profile_source(e: &mut Obj<'_>, t: &Table42) -> Result<(Source, f64)> {
 
 /// Reads an impact scenario (also used by the sweeps for their common inputs).
 pub fn parse_impact(o: &mut Obj<'_>) -> Result<ImpactScenario> {
-    o.choice("model", &["4dof"], "4dof")?;
     let speed = o.q("speed", Q::Speed, SPEED)?;
     let path = o.path_of("excitations");
     let arr = o.array_opt("excitations")?.ok_or(Error::Missing {
@@ -292,7 +339,7 @@ pub fn parse_impact(o: &mut Obj<'_>) -> Result<ImpactScenario> {
     let is_joint = arr
         .iter()
         .any(|e| e.get("type").and_then(Value::as_str) == Some("joint"));
-    let table = vehicle_track(
+    let table = vehicle_for_model(
         o,
         if is_joint {
             "table4_2_joint"
@@ -300,6 +347,7 @@ pub fn parse_impact(o: &mut Obj<'_>) -> Result<ImpactScenario> {
             "table4_2_flat"
         },
     )?;
+    let rwhl = table.rwhl();
     let solver = solver_inputs(o, 1e-6)?;
     let mut sources = Vec::new();
     let mut extent: f64 = 0.0;
@@ -323,8 +371,8 @@ pub fn parse_impact(o: &mut Obj<'_>) -> Result<ImpactScenario> {
                     start + g.gap_m() + 40e-3 * speed,
                 )
             }
-            "profile" => profile_source(&mut e, &table)?,
-            _ => flat_source(&mut e, &table, speed)?,
+            "profile" => profile_source(&mut e, rwhl)?,
+            _ => flat_source(&mut e, rwhl, speed)?,
         };
         e.finish()?;
         extent = extent.max(end);
@@ -342,9 +390,9 @@ pub fn parse_impact(o: &mut Obj<'_>) -> Result<ImpactScenario> {
         })
     .max(5e-3);
     let duration = o.q_or("duration", Q::Time, Range::new(1e-4, 60.0), default_dur)?;
-    let model = FourDof::new(&table, exc.has_joint(), solver.v_eps)?;
+    let model = table.build(exc.has_joint(), solver.v_eps)?;
     Ok(ImpactScenario {
-        table,
+        rwhl,
         model,
         exc,
         duration_s: duration,
@@ -422,11 +470,14 @@ pub(super) fn impact(mut o: Obj<'_>, sys: System) -> Result<Output> {
     let mut sc = parse_impact(&mut o)?;
     o.finish()?;
     sc.run.keep_history = keep;
-    let (s, hist) = sim::run(&sc.model, &sc.exc, sc.duration_s, sc.gap_s, &sc.run)?;
+    let (s, hist) = sc.model.run(&sc.exc, sc.duration_s, sc.gap_s, &sc.run)?;
     let mut out = Output::new("impact", sys);
     add_model_readings(&mut out);
     out.scalar("speed", "Speed", Q::Speed, sc.exc.speed_m_s);
-    summary_scalars(&mut out, &s, sc.model.fst);
+    summary_scalars(&mut out, &s, sc.model.fst());
+    if let Model::Seven(_) = sc.model {
+        out.reading(SEVEN_DOF_READING);
+    }
     if let Some(j) = s.joint {
         let gap = sc.gap_s.unwrap_or(0.0);
         out.scalar(
@@ -541,7 +592,7 @@ fn energy_out(out: &mut Output, s: &Summary, sc: &ImpactScenario) {
     let e = &s.energy;
     let total = e.dissipated_j();
     let v = sc.exc.speed_m_s;
-    let circ = std::f64::consts::TAU * sc.table.rwhl;
+    let circ = std::f64::consts::TAU * sc.rwhl;
     out.scalar(
         "energy_vehicle",
         "Energy dissipated in the vehicle suspension",
@@ -615,18 +666,23 @@ fn energy_out(out: &mut Output, s: &Summary, sc: &ImpactScenario) {
     out.reading("energy account as Section 5.1 / Table 5-1: damping forces × relative velocities summed over the run for vehicle and track; wheel/rail contact damping counted with the track");
 }
 
-fn modes_table(out: &mut Output, m: &FourDof) {
-    let md = modes::modes(m);
+fn modes_table(out: &mut Output, m: &Model) {
+    let (names, md) = m.modes();
+    let mut columns = vec![Column::new("frequency", "Frequency", Q::Frequency)];
+    for n in &names {
+        columns.push(Column::new(
+            &n.replace([' ', '/'], "_"),
+            n,
+            Q::Dimensionless,
+        ));
+    }
     out.tables.push(Table {
         key: "modes".into(),
-        title: "Linearised natural frequencies and mode shapes (static state, undamped)".into(),
-        columns: vec![
-            Column::new("frequency", "Frequency", Q::Frequency),
-            Column::new("car_body", "Car body", Q::Dimensionless),
-            Column::new("wheelset", "Wheelset", Q::Dimensionless),
-            Column::new("rail", "Rail", Q::Dimensionless),
-            Column::new("tie", "Tie/ballast", Q::Dimensionless),
-        ],
+        title: format!(
+            "Linearised natural frequencies and mode shapes ({}, static state, undamped)",
+            m.name()
+        ),
+        columns,
         rows: md
             .iter()
             .map(|x| {
@@ -641,7 +697,7 @@ fn modes_table(out: &mut Output, m: &FourDof) {
 pub(super) fn modes(mut o: Obj<'_>, sys: System) -> Result<Output> {
     let geometry = o.choice("geometry", &["flat", "joint"], "flat")?;
     let joint = geometry == "joint";
-    let t = vehicle_track(
+    let t = vehicle_for_model(
         &mut o,
         if joint {
             "table4_2_joint"
@@ -650,9 +706,43 @@ pub(super) fn modes(mut o: Obj<'_>, sys: System) -> Result<Output> {
         },
     )?;
     o.finish()?;
-    let m = FourDof::new(&t, joint, V_EPS_DEFAULT)?;
+    let model = t.build(joint, V_EPS_DEFAULT)?;
     let mut out = Output::new("modes", sys);
     add_model_readings(&mut out);
+    let m = match &model {
+        Model::Four(m) => *m,
+        Model::Seven(m7) => {
+            out.reading(SEVEN_DOF_READING);
+            out.scalar(
+                "k_contact",
+                "Tangent contact stiffness at FST",
+                Q::Stiffness,
+                m7.k_contact(),
+            );
+            out.scalar(
+                "k_pad",
+                "Tangent rail/tie (pad) stiffness at FST",
+                Q::Stiffness,
+                m7.k_pad(),
+            );
+            out.scalar(
+                "k_track",
+                "Track stiffness (pad, tie/ballast, ballast in series)",
+                Q::Stiffness,
+                1.0 / (1.0 / m7.k_pad() + 1.0 / m7.ktt + 1.0 / m7.kb),
+            );
+            for n in 0..4 {
+                out.scalar(
+                    &format!("tie_mode{}_free", n + 1),
+                    &format!("Tie bending mode {} (free-free, Table 4-3)", n + 1),
+                    Q::Frequency,
+                    m7.omega[n] / std::f64::consts::TAU,
+                );
+            }
+            modes_table(&mut out, &model);
+            return Ok(out);
+        }
+    };
     out.reading("linearised about the static state: tangent contact and rail/tie stiffness at FST, body mass ρ·M_c/4 (energy-consistent with Table 4-1 row 1)");
     out.scalar(
         "k_contact",
@@ -680,22 +770,21 @@ pub(super) fn modes(mut o: Obj<'_>, sys: System) -> Result<Output> {
         Q::Length,
         m.dzt,
     );
-    modes_table(&mut out, &m);
+    modes_table(&mut out, &model);
     Ok(out)
 }
 
 /// Common flat-sweep inputs.
 struct FlatCommon {
-    table: Table42,
-    model: FourDof,
+    rwhl: f64,
+    model: Model,
     shape: FlatShape,
     run: RunSettings,
     post_s: f64,
 }
 
 fn flat_common(o: &mut Obj<'_>, rtol: f64) -> Result<FlatCommon> {
-    o.choice("model", &["4dof"], "4dof")?;
-    let table = vehicle_track(o, "table4_2_flat")?;
+    let table = vehicle_for_model(o, "table4_2_flat")?;
     let shape = match o.choice("shape", &["rounded", "fresh"], "rounded")? {
         "fresh" => FlatShape::Fresh,
         _ => FlatShape::Rounded,
@@ -707,9 +796,9 @@ fn flat_common(o: &mut Obj<'_>, rtol: f64) -> Result<FlatCommon> {
         Range::new(1e-3, 1.0),
         sweep::FLAT_POST_S,
     )?;
-    let model = FourDof::new(&table, false, solver.v_eps)?;
+    let model = table.build(false, solver.v_eps)?;
     Ok(FlatCommon {
-        table,
+        rwhl: table.rwhl(),
         model,
         shape,
         run: solver.run,
@@ -752,7 +841,7 @@ fn axis(
 }
 
 fn flat_length_range(c: &FlatCommon) -> Range {
-    Range::new(1e-4, c.table.rwhl)
+    Range::new(1e-4, c.rwhl)
 }
 
 /// Most cells in one sweep (a million-cell request is refused before it starts).
@@ -785,14 +874,7 @@ pub(super) fn flat_sweep(mut o: Obj<'_>, sys: System, progress: Progress<'_>) ->
         ));
     }
     let grid = sweep::flat_grid(
-        &c.model,
-        c.shape,
-        c.table.rwhl,
-        &lengths,
-        &speeds,
-        c.post_s,
-        &c.run,
-        progress,
+        &c.model, c.shape, c.rwhl, &lengths, &speeds, c.post_s, &c.run, progress,
     )?;
     let mut out = Output::new("flat_sweep", sys);
     add_model_readings(&mut out);
@@ -886,7 +968,7 @@ pub(super) fn liftoff(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Re
         let spec = FlatSpec {
             shape: c.shape,
             length_m: l,
-            radius_m: c.table.rwhl,
+            radius_m: c.rwhl,
         };
         let mut cancel = || progress((i as f64 + 0.5) / n as f64);
         let r = sweep::liftoff_speed(
@@ -901,7 +983,7 @@ pub(super) fn liftoff(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Re
         )?;
         rows.push(vec![
             Cell::Num(l),
-            Cell::Num(flat::depth(c.shape, l, c.table.rwhl)),
+            Cell::Num(flat::depth(c.shape, l, c.rwhl)),
             r.critical_m_s
                 .map(Cell::Num)
                 .unwrap_or(Cell::Text("none up to speed_max".into())),
@@ -940,9 +1022,8 @@ pub(super) fn liftoff(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Re
     Ok(out)
 }
 
-fn joint_common(o: &mut Obj<'_>) -> Result<(Table42, JointGeometry, SolverInputs)> {
-    o.choice("model", &["4dof"], "4dof")?;
-    let t = vehicle_track(o, "table4_2_joint")?;
+fn joint_common(o: &mut Obj<'_>) -> Result<(VehicleTable, JointGeometry, SolverInputs)> {
+    let t = vehicle_for_model(o, "table4_2_joint")?;
     let g = match o.obj_opt("joint")? {
         Some(mut j) => {
             let g = joint_geometry_inputs(&mut j)?;
@@ -970,7 +1051,7 @@ pub(super) fn joint_speed_sweep(
         500,
     )?;
     o.finish()?;
-    let m = FourDof::new(&t, true, s.v_eps)?;
+    let m = t.build(true, s.v_eps)?;
     let (mut p1, mut p1t, mut p2) = (Vec::new(), Vec::new(), Vec::new());
     let mut rows = Vec::new();
     for (i, &v) in speeds.iter().enumerate() {
@@ -1023,7 +1104,7 @@ pub(super) fn joint_speed_sweep(
 
 pub(super) fn speed_limit(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Result<Output> {
     let c = flat_common(&mut o, 1e-6)?;
-    let (l, d) = flat_size(&mut o, c.shape, c.table.rwhl)?;
+    let (l, d) = flat_size(&mut o, c.shape, c.rwhl)?;
     let limit = o.q_or("limit", Q::Force, Range::new(1.0, 1e8), 90.0 * KIP)?;
     let which = o.choice("force", &["wheel_rail", "tie_plate"], "wheel_rail")?;
     let v_lo = o.q_or("speed_min", Q::Speed, SPEED, 2.0 * MPH)?;
@@ -1037,7 +1118,7 @@ pub(super) fn speed_limit(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -
     let spec = FlatSpec {
         shape: c.shape,
         length_m: l,
-        radius_m: c.table.rwhl,
+        radius_m: c.rwhl,
     };
     let tie = which == "tie_plate";
     let mut f = |v: f64| {
@@ -1129,7 +1210,7 @@ pub(super) fn flat_from_reading(
             "must exceed length_min",
         ));
     }
-    let r = c.table.rwhl;
+    let r = c.rwhl;
     let shape = c.shape;
     let mut f = |l: f64| {
         let spec = FlatSpec {

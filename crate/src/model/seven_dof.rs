@@ -1,0 +1,700 @@
+//! The 7-DOF concrete-tie impact model, Section 4.1 (Figure 4-1, Eqs 17-28, Table 4-3),
+//! as reconstructed in docs/MODEL.md: car body (one side of one truck), side frame in
+//! bounce and pitch, half-wheelset, rail, tie, ballast — plus the tie's first four
+//! free-free bending modes by the mode-acceleration method (one rail: the rail seat
+//! moves as w = z_t + Σ φ_n(L_o) q_n, Eqs 25-26 with φ(L_t − L_o) terms dropped).
+//!
+//! State: `[zc, zs, θs, za, zr, zt, zb, q1..q4, velocities (11), E_vehicle, E_contact,
+//! E_pad, E_foundation, W_exc]` (m, rad, m/s, rad/s, J).
+
+use crate::error::{Error, Result};
+use crate::formulas::{hertz, tie_modes};
+use crate::input::{Obj, Range};
+use crate::model::excitation::{Excitation, Point};
+use crate::presets::{Row, G_IN_S2};
+use crate::sim::{ImpactSystem, Sample};
+use crate::solver::Ode;
+use crate::units::{Quantity, INCH, LBF, LB_PER_IN, LB_S2_PER_IN, LB_S_PER_IN};
+
+/// Positions (7 bodies + 4 tie modes).
+pub const NQ: usize = 11;
+/// States.
+pub const N: usize = 2 * NQ + 5;
+
+/// Table 4-3 rows (SI) and the reconstructed ones.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Table43 {
+    pub wcar: f64,
+    pub wtrf: f64,
+    pub wsf: f64,
+    pub waxle: f64,
+    pub whl: f64,
+    pub wrt: f64,
+    pub wtie: f64,
+    pub wb: f64,
+    pub ma: f64,
+    pub pjsf: f64,
+    pub rja: f64,
+    pub kz1: f64,
+    pub kz2: f64,
+    pub kbrg: f64,
+    pub kthe: f64,
+    pub keh: f64,
+    pub krr: f64,
+    pub ktt: f64,
+    pub kb: f64,
+    pub cz1: f64,
+    pub cz2: f64,
+    pub cbrg: f64,
+    pub cthe: f64,
+    pub chm: f64,
+    pub cre: f64,
+    pub cre_extension_ratio: f64,
+    pub ctt: f64,
+    pub cb: f64,
+    pub la: f64,
+    pub lba: f64,
+    pub gauge: f64,
+    pub rwhl: f64,
+    pub eirail: f64,
+    pub ftrup: f64,
+    pub fsnub2: f64,
+    pub fst: f64,
+    pub fref: f64,
+    pub omega1: f64,
+    pub omega2: f64,
+    pub omega3: f64,
+    pub omega4: f64,
+    pub zeta1: f64,
+    pub zeta2: f64,
+    pub zeta3: f64,
+    pub zeta4: f64,
+    pub phild1: f64,
+    pub phild2: f64,
+    pub phild3: f64,
+    pub phild4: f64,
+}
+
+const W: Range = Range::new(1e-3, 1e9);
+const K: Range = Range::new(1e-3, 1e13);
+const C: Range = Range::new(0.0, 1e10);
+const L: Range = Range::new(1e-3, 100.0);
+const OM: Range = Range::new(1.0, 1e6);
+const ZE: Range = Range::new(0.0, 2.0);
+const PH: Range = Range::new(0.0, 5.0);
+
+macro_rules! rows43 {
+    ($($key:ident, $label:expr, $q:ident, $range:expr;)*) => {
+        /// The rows of Table 4-3 (and the reconstructed ones), for overrides and display.
+        pub const TABLE43_ROWS: &[Row] = &[$(Row { key: stringify!($key), label: $label, quantity: Quantity::$q, range: $range }),*];
+        impl Table43 {
+            /// Mutable access to a row by key.
+            pub fn field_mut(&mut self, key: &str) -> Option<&mut f64> {
+                match key { $(stringify!($key) => Some(&mut self.$key),)* _ => None }
+            }
+            /// A row's value by key.
+            pub fn field(&self, key: &str) -> Option<f64> {
+                match key { $(stringify!($key) => Some(self.$key),)* _ => None }
+            }
+        }
+    };
+}
+
+rows43! {
+    wcar, "WCAR car body weight", Force, W;
+    wtrf, "WTRF truck frame/bolster weight", Force, Range::new(0.0, 1e9);
+    wsf, "WSF side frame weight, each side", Force, W;
+    waxle, "WAXLE axle, brake disc etc. weight", Force, Range::new(0.0, 1e9);
+    whl, "WHL wheel, bearing etc. weight, each side", Force, Range::new(0.0, 1e9);
+    wrt, "WRT effective weight of rail", Force, W;
+    wtie, "WTIE effective weight of tie", Force, W;
+    wb, "WB effective weight of ballast", Force, W;
+    ma, "MA effective mass of half-wheelset", Mass, Range::new(1e-6, 1e6);
+    pjsf, "PJSF side frame mass moment in pitch", MassMoment, Range::new(1e-6, 1e7);
+    rja, "RJA wheelset mass moment in roll", MassMoment, Range::new(0.0, 1e7);
+    kz1, "KZ1 primary suspension stiffness, per truck", Stiffness, K;
+    kz2, "KZ2 secondary suspension stiffness, per truck", Stiffness, K;
+    kbrg, "KBRG bearing vertical stiffness, per wheel", Stiffness, K;
+    kthe, "KTHE side frame pitch stiffness on suspension", RotStiffness, Range::new(0.0, 1e12);
+    keh, "KEH contact tangent stiffness at FREF (KH·FREF^(1/3))", Stiffness, K;
+    krr, "KRR rail/tie (pad) tangent stiffness at FREF", Stiffness, K;
+    ktt, "KTT tie/ballast stiffness", Stiffness, K;
+    kb, "KB ballast/subgrade stiffness", Stiffness, K;
+    cz1, "CZ1 primary damping, per truck", Damping, C;
+    cz2, "CZ2 secondary damping, per truck", Damping, C;
+    cbrg, "CBRG bearing damping, per wheel", Damping, C;
+    cthe, "CTHE side frame pitch damping", RotDamping, Range::new(0.0, 1e12);
+    chm, "CHM wheel/rail contact damping", Damping, C;
+    cre, "CRE rail/tie (pad) damping", Damping, C;
+    cre_extension_ratio, "pad damping in extension / CRE", Dimensionless, Range::new(0.0, 1.0);
+    ctt, "CTT tie/ballast damping", Damping, C;
+    cb, "CB ballast damping", Damping, C;
+    la, "LA truck axle spacing", Length, L;
+    lba, "LBA lateral distance between bearing adapters", Length, L;
+    gauge, "G lateral distance between contact points", Length, L;
+    rwhl, "RWHL wheel running radius", Length, Range::new(0.05, 5.0);
+    eirail, "EIRAIL rail bending rigidity", FlexuralRigidity, Range::new(1.0, 1e12);
+    ftrup, "FTRUP maximum uplift force on rail (clip)", Force, Range::new(0.0, 1e8);
+    fsnub2, "secondary Coulomb snubbing per side (freight)", Force, Range::new(0.0, 1e8);
+    fst, "FST static wheel load", Force, Range::new(1.0, 1e8);
+    fref, "FREF load at which KEH and KRR are given", Force, Range::new(1.0, 1e8);
+    omega1, "OMEGA1 1st tie bending mode (free-free)", AngularFrequency, OM;
+    omega2, "OMEGA2 2nd tie bending mode", AngularFrequency, OM;
+    omega3, "OMEGA3 3rd tie bending mode", AngularFrequency, OM;
+    omega4, "OMEGA4 4th tie bending mode", AngularFrequency, OM;
+    zeta1, "ZETA1 1st mode damping ratio", Dimensionless, ZE;
+    zeta2, "ZETA2 2nd mode damping ratio", Dimensionless, ZE;
+    zeta3, "ZETA3 3rd mode damping ratio", Dimensionless, ZE;
+    zeta4, "ZETA4 4th mode damping ratio", Dimensionless, ZE;
+    phild1, "PHILD1 1st mode influence coefficient φ1(Lo)", Dimensionless, PH;
+    phild2, "PHILD2 2nd mode influence coefficient φ2(Lo)", Dimensionless, PH;
+    phild3, "PHILD3 3rd mode influence coefficient φ3(Lo)", Dimensionless, PH;
+    phild4, "PHILD4 4th mode influence coefficient φ4(Lo)", Dimensionless, PH;
+}
+
+/// Names of the 7-DOF presets.
+pub const TABLE43_PRESETS: [&str; 2] = ["table4_3_amcoach", "table4_3_freight"];
+
+impl Table43 {
+    /// Looks up a preset.
+    pub fn preset(name: &str, field: &str) -> Result<Table43> {
+        match name {
+            "table4_3_amcoach" => Ok(amcoach()),
+            "table4_3_freight" => Ok(freight_on_concrete()),
+            _ => Err(Error::invalid(
+                field,
+                format!(
+                    "unknown 7-DOF preset '{}'; use one of: {}",
+                    name.chars().take(40).collect::<String>(),
+                    TABLE43_PRESETS.join(", ")
+                ),
+            )),
+        }
+    }
+
+    /// Applies overrides of any row.
+    pub fn apply_overrides(&mut self, obj: &mut Obj<'_>) -> Result<()> {
+        for row in TABLE43_ROWS {
+            if let Some(v) = obj.q_opt(row.key, row.quantity, row.range)? {
+                if let Some(slot) = self.field_mut(row.key) {
+                    *slot = v;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Track stiffness under the wheel: pad, tie/ballast and ballast in series, N/m
+    /// (Section 5: 650,000 lb/in measured on the Northeast Corridor).
+    pub fn track_stiffness(&self) -> f64 {
+        1.0 / (1.0 / self.krr + 1.0 / self.ktt + 1.0 / self.kb)
+    }
+}
+
+fn lb(x: f64) -> f64 {
+    x * LBF
+}
+fn lbin(x: f64) -> f64 {
+    x * LB_PER_IN
+}
+fn lbsin(x: f64) -> f64 {
+    x * LB_S_PER_IN
+}
+
+/// Table 4-3: Amcoach passenger car on Northeast Corridor concrete-tie track, as
+/// printed, with the illegible cells reconstructed (docs/MODEL.md): ZETA2-4 = ZETA1;
+/// OMEGA4 from the average bending rigidity of modes 1-3 (the text's 1033 Hz);
+/// PHILD3-4 from Eq 22 at the rail seat where φ1 = PHILD1 (PHILD2 then agrees).
+pub fn amcoach() -> Table43 {
+    let om = [679.0, 2098.0, 3977.0];
+    let w4 = tie_modes::fourth_mode_from_first_three(om);
+    let xi = tie_modes::rail_seat_from_phi1(0.147).unwrap_or(0.2058);
+    let r = tie_modes::beta_l_roots(4);
+    let keh = 0.3022e6 * LB_PER_IN / LBF.cbrt() * (16_000.0 * LBF).cbrt();
+    Table43 {
+        wcar: lb(0.1005e6),
+        wtrf: lb(0.3050e4),
+        wsf: lb(0.1890e4),
+        waxle: lb(0.2050e4),
+        whl: lb(0.7100e3),
+        wrt: lb(0.7950e2),
+        wtie: lb(0.5510e3),
+        wb: lb(0.1913e4),
+        ma: 0.3731e1 * LB_S2_PER_IN,
+        pjsf: 0.4245e4 * LBF * INCH,
+        rja: 0.5254e4 * LBF * INCH,
+        kz1: lbin(0.5000e6),
+        kz2: lbin(0.3700e4),
+        kbrg: lbin(0.1613e6),
+        kthe: 0.5000e7 * LBF * INCH,
+        keh,
+        krr: lbin(0.7853e7),
+        ktt: lbin(0.2040e7),
+        kb: lbin(0.1087e7),
+        cz1: lbsin(0.1500e3),
+        cz2: lbsin(0.2400e3),
+        cbrg: lbsin(0.1250e3),
+        cthe: 0.1000e6 * LBF * INCH,
+        chm: lbsin(0.2510e3),
+        cre: lbsin(0.5050e3),
+        cre_extension_ratio: 1.0,
+        ctt: lbsin(0.6830e3),
+        cb: lbsin(0.1393e4),
+        la: 102.0 * INCH,
+        lba: 46.0 * INCH,
+        gauge: 59.5 * INCH,
+        rwhl: 18.0 * INCH,
+        eirail: 0.2490e10 * LBF * INCH * INCH,
+        ftrup: lb(0.4000e4),
+        fsnub2: 0.0,
+        fst: lb(16_000.0),
+        fref: lb(16_000.0),
+        omega1: om[0],
+        omega2: om[1],
+        omega3: om[2],
+        omega4: w4,
+        zeta1: 0.02,
+        zeta2: 0.02,
+        zeta3: 0.02,
+        zeta4: 0.02,
+        phild1: 0.147,
+        phild2: 0.8491,
+        phild3: tie_modes::shape(r[2], xi).abs(),
+        phild4: tie_modes::shape(r[3], xi).abs(),
+    }
+}
+
+/// A loaded 100-ton freight car on the same concrete-tie track (Section 4.4). The
+/// report gives no 7-DOF freight parameters: vehicle weights, MA and FST from Table 4-2's
+/// flat column; the spring group (25,000 lb/in and 2,310 lb snubbing per side) as the
+/// secondary; a three-piece truck has no primary suspension, so KZ1 is the stiff
+/// bearing-adapter path (4e7 lb/in per truck) with no damping; side frame pitch inertia
+/// of a uniform 80 in, 1,500 lb bar; axle spacing 70 in; the rest from Table 4-3.
+pub fn freight_on_concrete() -> Table43 {
+    let mut t = amcoach();
+    t.wcar = lb(0.2416e6);
+    t.wtrf = lb(0.1700e4);
+    t.wsf = lb(0.1500e4);
+    t.waxle = lb(0.1710e4);
+    t.whl = lb(0.7700e3);
+    t.ma = 0.5055e1 * LB_S2_PER_IN;
+    t.pjsf = (1500.0 / G_IN_S2) * 80.0 * 80.0 / 12.0 * LBF * INCH;
+    t.kz1 = lbin(4.0e7);
+    t.cz1 = 0.0;
+    t.kz2 = lbin(2.0 * 25_000.0);
+    t.cz2 = 0.0;
+    t.fsnub2 = lb(2_310.0);
+    t.la = 70.0 * INCH;
+    t.fst = lb(33_000.0);
+    t
+}
+
+/// Model constants of the 7-DOF model, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SevenDof {
+    pub mc: f64,
+    pub ms: f64,
+    pub js: f64,
+    pub ma: f64,
+    pub mr: f64,
+    pub mt: f64,
+    pub mb: f64,
+    /// Secondary per side (stiffness, damping, snubbing).
+    pub k2: f64,
+    pub c2: f64,
+    pub snub2: f64,
+    pub v_eps: f64,
+    /// Primary + bearing at each wheel (series), and at the other wheel of the side frame
+    /// (also in series with its contact and the track).
+    pub kp: f64,
+    pub cp: f64,
+    pub kp_far: f64,
+    /// Half axle spacing, m.
+    pub arm: f64,
+    pub kthe: f64,
+    pub cthe: f64,
+    pub kh: f64,
+    pub ch: f64,
+    pub kr: f64,
+    pub cr: f64,
+    pub cr_ext: f64,
+    pub k_clip: f64,
+    pub ftrup: f64,
+    pub ktt: f64,
+    pub ctt: f64,
+    pub kb: f64,
+    pub cb: f64,
+    pub omega: [f64; 4],
+    pub zeta: [f64; 4],
+    pub phi: [f64; 4],
+    pub fst: f64,
+    pub dzh: f64,
+    pub dzr: f64,
+    pub omega_max: f64,
+}
+
+fn series(a: f64, b: f64) -> f64 {
+    if a <= 0.0 || b <= 0.0 {
+        0.0
+    } else {
+        1.0 / (1.0 / a + 1.0 / b)
+    }
+}
+
+impl SevenDof {
+    /// Builds the model from Table 4-3 rows (docs/MODEL.md gives each reading).
+    pub fn new(t: &Table43, v_eps: f64) -> Result<SevenDof> {
+        let g = G_IN_S2 * INCH;
+        let kh = t.keh / t.fref.cbrt();
+        let kr = t.krr / t.fref.sqrt();
+        let kp = series(t.kz1 / 4.0, t.kbrg);
+        let cp = series(t.cz1 / 4.0, t.cbrg);
+        let k_contact = kh * t.fst.cbrt();
+        let k_pad = kr * t.fst.sqrt();
+        let track = 1.0 / (1.0 / k_pad + 1.0 / t.ktt + 1.0 / t.kb);
+        let mut m = SevenDof {
+            mc: t.wcar / 4.0 / g,
+            ms: (t.wsf + 0.5 * t.wtrf) / g,
+            js: t.pjsf,
+            ma: t.ma,
+            mr: t.wrt / g,
+            mt: t.wtie / g,
+            mb: t.wb / g,
+            k2: 0.5 * t.kz2,
+            c2: 0.5 * t.cz2,
+            snub2: t.fsnub2,
+            v_eps,
+            kp,
+            cp,
+            kp_far: 1.0 / (1.0 / kp + 1.0 / k_contact + 1.0 / track),
+            arm: 0.5 * t.la,
+            kthe: t.kthe,
+            cthe: t.cthe,
+            kh,
+            ch: t.chm,
+            kr,
+            cr: t.cre,
+            cr_ext: t.cre_extension_ratio,
+            k_clip: k_pad,
+            ftrup: t.ftrup,
+            ktt: t.ktt,
+            ctt: t.ctt,
+            kb: t.kb,
+            cb: t.cb,
+            omega: [t.omega1, t.omega2, t.omega3, t.omega4],
+            zeta: [t.zeta1, t.zeta2, t.zeta3, t.zeta4],
+            phi: [t.phild1, t.phild2, t.phild3, t.phild4],
+            fst: t.fst,
+            dzh: hertz::static_approach(t.fst, kh),
+            dzr: 2.0 * t.fst.sqrt() / kr,
+            omega_max: 0.0,
+        };
+        if kp <= 0.0 {
+            return Err(Error::invalid(
+                "inputs.vehicle_track.kz1",
+                "primary and bearing stiffness must be positive",
+            ));
+        }
+        let freqs = crate::model::modes::modes_7dof(&m);
+        m.omega_max = freqs
+            .iter()
+            .map(|md| md.frequency_hz * std::f64::consts::TAU)
+            .fold(0.0, f64::max);
+        let all = [
+            m.mc,
+            m.ms,
+            m.js,
+            m.kh,
+            m.kr,
+            m.dzh,
+            m.dzr,
+            m.kp_far,
+            m.omega_max,
+        ];
+        if all.iter().any(|v| !v.is_finite()) {
+            return Err(Error::invalid(
+                "inputs.vehicle_track",
+                "the parameters give a non-finite model constant",
+            ));
+        }
+        Ok(m)
+    }
+
+    /// Tangent contact stiffness at FST, N/m.
+    pub fn k_contact(&self) -> f64 {
+        self.kh * self.fst.cbrt()
+    }
+
+    /// Tangent pad stiffness at FST, N/m.
+    pub fn k_pad(&self) -> f64 {
+        self.kr * self.fst.sqrt()
+    }
+
+    /// Pad force law (spring part) at deflection d: stiffening (½K d)² in compression,
+    /// linear clip stiffness in tension up to FTRUP; and its potential energy.
+    #[inline]
+    fn pad_spring(&self, kj: f64, d: f64) -> (f64, f64) {
+        if d > 0.0 {
+            let u = 0.5 * kj * d;
+            (u * u, kj * kj * d * d * d / 12.0)
+        } else {
+            let f = self.k_clip * d;
+            if -f <= self.ftrup {
+                (f, 0.5 * self.k_clip * d * d)
+            } else {
+                let d0 = self.ftrup / self.k_clip;
+                (
+                    -self.ftrup,
+                    0.5 * self.k_clip * d0 * d0 + self.ftrup * (-d - d0),
+                )
+            }
+        }
+    }
+
+    #[inline]
+    fn forces(&self, y: &[f64; N], e: &Point) -> Forces7 {
+        let q = &y[..NQ];
+        let v = &y[NQ..2 * NQ];
+        let (zc, zs, th, za, zr, zt, zb) = (q[0], q[1], q[2], q[3], q[4], q[5], q[6]);
+        let (vc, vs, vth, va, vr, vt, vb) = (v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
+        // rail-seat motion with the tie bending modes
+        let mut w = zt;
+        let mut wd = vt;
+        for n in 0..4 {
+            w += self.phi[n] * q[7 + n];
+            wd += self.phi[n] * v[7 + n];
+        }
+        // secondary (body ↔ side frame), with optional Coulomb snubbing
+        let u = (vs - vc) / self.v_eps;
+        let snub = self.snub2 * u / (1.0 + u * u).sqrt();
+        let f2 = self.k2 * (zs - zc) + self.c2 * (vs - vc) + snub;
+        // primary + bearing at the impacted wheel (journal at +arm) and the far wheel
+        let zj1 = zs + self.arm * th;
+        let vj1 = vs + self.arm * vth;
+        let fp1 = self.kp * (za - zj1) + self.cp * (va - vj1);
+        let zj2 = zs - self.arm * th;
+        let vj2 = vs - self.arm * vth;
+        let fp2 = -self.kp_far * zj2 - self.cp * vj2;
+        let mth = -self.kthe * th - self.cthe * vth;
+        // contact
+        let dzw = zr - za + e.ez + self.dzh;
+        let dzwd = vr - va + e.ezd;
+        let fh = hertz::force(self.kh, dzw);
+        let fwz_raw = if dzw > 0.0 { fh + self.ch * dzwd } else { dzw };
+        let fwz = fwz_raw.max(0.0);
+        // pad (rail ↔ rail seat), clip holds up to FTRUP in tension
+        let kj = self.kr * e.kfac;
+        let d = w - zr + self.dzr;
+        let dd = wd - vr;
+        let (fr, ur) = self.pad_spring(kj, d);
+        let c = if dd > 0.0 {
+            self.cr
+        } else {
+            self.cr * self.cr_ext
+        };
+        let ftr = (fr + c * dd).max(-self.ftrup);
+        // tie ↔ ballast at the rail seat, ballast ↔ subgrade
+        let ftb = self.fst + self.ktt * (zb - w) + self.ctt * (vb - wd);
+        let fbg = self.fst - self.kb * zb - self.cb * vb;
+        Forces7 {
+            f2,
+            snub,
+            s2d: vs - vc,
+            fp1,
+            fp2,
+            mth,
+            fwz,
+            fwz_raw,
+            fh,
+            dzwd,
+            ftr,
+            fr,
+            ur,
+            d,
+            dd,
+            kj,
+            ftb,
+            fbg,
+            w,
+            wd,
+        }
+    }
+
+    /// Mechanical energy (J) of the state.
+    pub fn energy(&self, y: &[f64; N], e: &Point) -> f64 {
+        let f = self.forces(y, e);
+        let q = &y[..NQ];
+        let v = &y[NQ..2 * NQ];
+        let masses = [
+            self.mc, self.ms, self.js, self.ma, self.mr, self.mt, self.mb, self.mt, self.mt,
+            self.mt, self.mt,
+        ];
+        let ke: f64 = masses.iter().zip(v).map(|(m, v)| 0.5 * m * v * v).sum();
+        let (zc, zs, th, za, zr) = (q[0], q[1], q[2], q[3], q[4]);
+        let zj1 = zs + self.arm * th;
+        let zj2 = zs - self.arm * th;
+        let dzw = zr - za + e.ez + self.dzh;
+        let uh = if dzw > 0.0 {
+            (2.0 * self.kh / 3.0).powf(1.5) * dzw.powf(2.5) / 2.5
+        } else {
+            0.0
+        };
+        let db = self.fst / self.ktt + q[6] - f.w;
+        let dg = self.fst / self.kb - q[6];
+        let modal: f64 = (0..4)
+            .map(|n| 0.5 * self.omega[n].powi(2) * self.mt * q[7 + n].powi(2))
+            .sum();
+        ke + 0.5 * self.k2 * (zs - zc).powi(2)
+            + 0.5 * self.kp * (za - zj1).powi(2)
+            + 0.5 * self.kp_far * zj2 * zj2
+            + 0.5 * self.kthe * th * th
+            + uh
+            + f.ur
+            + 0.5 * self.ktt * db * db
+            + 0.5 * self.kb * dg * dg
+            + modal
+            + self.fst * za
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Forces7 {
+    f2: f64,
+    snub: f64,
+    s2d: f64,
+    fp1: f64,
+    fp2: f64,
+    mth: f64,
+    fwz: f64,
+    fwz_raw: f64,
+    fh: f64,
+    dzwd: f64,
+    ftr: f64,
+    fr: f64,
+    ur: f64,
+    d: f64,
+    dd: f64,
+    kj: f64,
+    ftb: f64,
+    fbg: f64,
+    w: f64,
+    wd: f64,
+}
+
+/// The 7-DOF model under an excitation.
+pub struct Impact7<'a> {
+    pub model: &'a SevenDof,
+    pub exc: &'a Excitation,
+}
+
+impl Ode<N> for Impact7<'_> {
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; N]) -> [f64; N] {
+        let m = self.model;
+        let e = self.exc.at(t);
+        let f = m.forces(y, &e);
+        let mut d = [0.0; N];
+        d[..NQ].copy_from_slice(&y[NQ..2 * NQ]);
+        let a = &mut d[NQ..2 * NQ];
+        a[0] = f.f2 / m.mc;
+        a[1] = (f.fp1 + f.fp2 - f.f2) / m.ms;
+        a[2] = (m.arm * f.fp1 - m.arm * f.fp2 + f.mth) / m.js;
+        a[3] = (f.fwz - m.fst - f.fp1) / m.ma;
+        a[4] = (f.ftr - f.fwz) / m.mr;
+        a[5] = (f.ftb - f.ftr) / m.mt;
+        a[6] = (f.fbg - f.ftb) / m.mb;
+        // net force on the rail seat (the static preloads of both cancel)
+        let net = f.ftb - f.ftr;
+        for n in 0..4 {
+            let (qn, vn) = (y[7 + n], y[NQ + 7 + n]);
+            a[7 + n] = -2.0 * m.zeta[n] * m.omega[n] * vn - m.omega[n] * m.omega[n] * qn
+                + m.phi[n] * net / m.mt;
+        }
+        // energy account (≥ 0 each): vehicle, contact, pad, foundation; excitation work
+        let v = &y[NQ..2 * NQ];
+        let vj1 = v[1] + m.arm * v[2];
+        let vj2 = v[1] - m.arm * v[2];
+        let rel2 = v[1] - v[0];
+        let d_vehicle = m.c2 * rel2 * rel2
+            + f.snub * f.s2d
+            + m.cp * (v[3] - vj1).powi(2)
+            + m.cp * vj2 * vj2
+            + m.cthe * v[2] * v[2];
+        let d_contact = (f.fwz - f.fh) * f.dzwd;
+        let d_pad = (f.ftr - f.fr) * f.dd;
+        let modal_d: f64 = (0..4)
+            .map(|n| 2.0 * m.zeta[n] * m.omega[n] * m.mt * y[NQ + 7 + n].powi(2))
+            .sum();
+        let d_found = m.ctt * (v[6] - f.wd).powi(2) + m.cb * v[6] * v[6] + modal_d;
+        let dur_dt = if f.d > 0.0 {
+            f.kj * (m.kr * e.kfac_d) * f.d.powi(3) / 6.0
+        } else {
+            0.0
+        };
+        d[2 * NQ] = d_vehicle;
+        d[2 * NQ + 1] = d_contact;
+        d[2 * NQ + 2] = d_pad;
+        d[2 * NQ + 3] = d_found;
+        d[2 * NQ + 4] = f.fwz * e.ezd + dur_dt;
+        d
+    }
+
+    fn scales(&self) -> [f64; N] {
+        let m = self.model;
+        let p = m.dzh;
+        let w = (m.k_contact() * (1.0 / m.ma + 1.0 / m.mr)).sqrt();
+        let mut s = [1.0; N];
+        for (i, v) in s.iter_mut().enumerate().take(2 * NQ) {
+            let base = if i % NQ == 2 { p / m.arm } else { p };
+            *v = if i < NQ { base } else { base * w };
+        }
+        s
+    }
+
+    fn error_controlled(&self) -> usize {
+        2 * NQ
+    }
+
+    fn event_count(&self) -> usize {
+        2
+    }
+
+    fn events(&self, t: f64, y: &[f64; N], out: &mut [f64]) {
+        let f = self.model.forces(y, &self.exc.at(t));
+        out[0] = f.fwz_raw;
+        out[1] = f.d;
+    }
+
+    fn event(&self, k: usize, t: f64, y: &[f64; N]) -> f64 {
+        let f = self.model.forces(y, &self.exc.at(t));
+        if k == 0 {
+            f.fwz_raw
+        } else {
+            f.d
+        }
+    }
+}
+
+impl ImpactSystem<N> for Impact7<'_> {
+    fn sample(&self, t: f64, y: &[f64; N]) -> Sample {
+        let e = self.exc.at(t);
+        let f = self.model.forces(y, &e);
+        Sample {
+            fwz: f.fwz,
+            ftr: f.ftr,
+            ftt: f.fbg,
+            fsusp: f.fp1,
+            ez: e.ez,
+            z: [y[0], y[3], y[4], y[5]],
+        }
+    }
+    fn energy(&self, t: f64, y: &[f64; N]) -> f64 {
+        self.model.energy(y, &self.exc.at(t))
+    }
+    fn static_load(&self) -> f64 {
+        self.model.fst
+    }
+    fn omega_max(&self) -> f64 {
+        self.model.omega_max
+    }
+}
