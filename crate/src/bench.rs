@@ -27,6 +27,8 @@ pub struct Report {
     pub sweep_rtol: f64,
     pub reference_rtol: f64,
     pub sampled_cells: usize,
+    /// The same grid with the 7-DOF model (freight car on concrete ties), s.
+    pub sweep_7dof_s: f64,
 }
 
 impl Report {
@@ -41,6 +43,7 @@ impl Report {
             "sweep_rtol": self.sweep_rtol,
             "reference_rtol": self.reference_rtol,
             "sampled_cells": self.sampled_cells,
+            format!("sweep_{0}x{0}_7dof_s", self.sweep_n): self.sweep_7dof_s,
             "threads": 1,
         })
     }
@@ -50,7 +53,8 @@ impl Report {
             "single 20 ms flat impact (2 in rounded, loaded, 30 mph): {:.1} µs\n\
              Joint No. 50 passage at 65 mph: {:.2} ms\n\
              {n}x{n} flat sweep (0.5-4 in x 5-100 mph, loaded, 1 thread, rtol {:e}): {:.3} s, {:.0} cells/s\n\
-             max relative error of the peak vs rtol {:e} on {} sampled cells: {:.2e}\n",
+             max relative error of the peak vs rtol {:e} on {} sampled cells: {:.2e}\n\
+             the same sweep with the 7-DOF model (freight car on concrete ties): {:.3} s\n",
             self.single_flat_impact_s * 1e6,
             self.joint_passage_s * 1e3,
             self.sweep_rtol,
@@ -59,6 +63,7 @@ impl Report {
             self.reference_rtol,
             self.sampled_cells,
             self.sweep_max_rel_error,
+            self.sweep_7dof_s,
             n = self.sweep_n
         )
     }
@@ -122,7 +127,12 @@ pub fn run(quick: bool) -> Result<Report> {
             sampled += 1;
         }
     }
+    let m7 = Model::Seven(crate::model::seven_dof::SevenDof::new(&crate::model::seven_dof::freight_on_concrete(), V_EPS_DEFAULT)?);
+    let t0 = Instant::now();
+    sweep::flat_grid(&m7, FlatShape::Rounded, t.rwhl, &lengths, &speeds, sweep::FLAT_POST_S, &rs, &mut |_| true)?;
+    let sweep_7dof_s = t0.elapsed().as_secs_f64();
     Ok(Report {
+        sweep_7dof_s,
         single_flat_impact_s: single,
         joint_passage_s: joint,
         sweep_n: n,
