@@ -8,8 +8,8 @@ use crate::error::{Error, Result};
 use crate::model::excitation::Excitation;
 use crate::model::excitation::Point;
 use crate::model::four_dof::{FourDof, Impact};
-use crate::solver::Ode;
 use crate::solver::dopri5::{self, Step};
+use crate::solver::Ode;
 use crate::solver::{rk4, Control, Settings, Stats};
 
 /// Integration method.
@@ -215,7 +215,12 @@ impl PeakTracker {
     }
 
     #[inline]
-    fn observe<const N: usize>(&mut self, step: &Step<N>, f: &impl Fn(f64, &[f64; N]) -> f64, refine: bool) {
+    fn observe<const N: usize>(
+        &mut self,
+        step: &Step<N>,
+        f: &impl Fn(f64, &[f64; N]) -> f64,
+        refine: bool,
+    ) {
         let a = step.t0.max(self.lo);
         let b = step.t1.min(self.hi);
         if b < a {
@@ -366,7 +371,6 @@ pub fn run_system<const N: usize, S: ImpactSystem<N>>(
     gap_s: Option<f64>,
     rs: &RunSettings,
 ) -> Result<(Summary, Option<History>)> {
-
     if !(t_end_s > 0.0 && t_end_s.is_finite()) {
         return Err(Error::invalid(
             "solver.duration",
@@ -408,7 +412,7 @@ pub fn run_system<const N: usize, S: ImpactSystem<N>>(
     let max_rec = 2_000_000usize;
     let mut observer = |s: &Step<N>| {
         // one pass of samples inside the step feeds every peak and the contact state
-        const K: usize = 4;
+        const K: usize = 3;
         let mut fw = [0.0; K];
         let mut fr = [0.0; K];
         let mut ft = [0.0; K];
