@@ -91,25 +91,51 @@ const POS_K: Range = Range::new(1e-3, 1e13);
 const NONNEG_C: Range = Range::new(0.0, 1e10);
 const LEN: Range = Range::new(1e-3, 100.0);
 
-macro_rules! rows42 {
-    ($($key:ident, $label:expr, $q:ident, $range:expr;)*) => {
-        /// The rows of Table 4-2 in print order, for overrides and display.
-        pub const TABLE42_ROWS: &[Row] = &[$(Row { key: stringify!($key), label: $label, quantity: Quantity::$q, range: $range }),*];
+/// A parameter table whose rows can be overridden one by one from a scenario.
+pub trait ParamTable {
+    /// The rows in print order.
+    const ROWS: &'static [Row];
 
-        impl Table42 {
-            /// Mutable access to a row by key.
-            pub fn field_mut(&mut self, key: &str) -> Option<&mut f64> {
+    /// Mutable access to a row by key.
+    fn field_mut(&mut self, key: &str) -> Option<&mut f64>;
+
+    /// A row's value by key.
+    fn field(&self, key: &str) -> Option<f64>;
+
+    /// Applies overrides of any row from a scenario object.
+    fn apply_overrides(&mut self, obj: &mut Obj<'_>) -> Result<()> {
+        for row in Self::ROWS {
+            if let Some(v) = obj.q_opt(row.key, row.quantity, row.range)? {
+                if let Some(slot) = self.field_mut(row.key) {
+                    *slot = v;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Declares a table's rows (key, label, quantity, range) once, for `ParamTable`.
+macro_rules! param_table {
+    ($ty:ident, $rows:ident, $doc:expr; $($key:ident, $label:expr, $q:ident, $range:expr;)*) => {
+        #[doc = $doc]
+        pub const $rows: &[$crate::presets::Row] = &[$($crate::presets::Row { key: stringify!($key), label: $label, quantity: $crate::units::Quantity::$q, range: $range }),*];
+
+        impl $crate::presets::ParamTable for $ty {
+            const ROWS: &'static [$crate::presets::Row] = $rows;
+            fn field_mut(&mut self, key: &str) -> Option<&mut f64> {
                 match key { $(stringify!($key) => Some(&mut self.$key),)* _ => None }
             }
-            /// A row's value by key.
-            pub fn field(&self, key: &str) -> Option<f64> {
+            fn field(&self, key: &str) -> Option<f64> {
                 match key { $(stringify!($key) => Some(self.$key),)* _ => None }
             }
         }
     };
 }
+pub(crate) use param_table;
 
-rows42! {
+param_table! {
+    Table42, TABLE42_ROWS, "The rows of Table 4-2 in print order, for overrides and display.";
     wcar, "WCAR weight of car body and cargo", Force, W;
     wtrf, "WTRF weight of truck frame (bolster)", Force, Range::new(0.0, 1e9);
     wsf, "WSF weight of side frame", Force, Range::new(0.0, 1e9);
@@ -156,18 +182,6 @@ impl Table42 {
     /// The rail/tie constant K_r of Table 4-1 row 11, N^(1/2)/m: KRR = K_r·FREF^(1/2).
     pub fn rail_tie_constant(&self) -> f64 {
         self.krr / self.fref.sqrt()
-    }
-
-    /// Applies overrides from a scenario object: any row key, plus `preset`.
-    pub fn apply_overrides(&mut self, obj: &mut Obj<'_>) -> Result<()> {
-        for row in TABLE42_ROWS {
-            if let Some(v) = obj.q_opt(row.key, row.quantity, row.range)? {
-                if let Some(slot) = self.field_mut(row.key) {
-                    *slot = v;
-                }
-            }
-        }
-        Ok(())
     }
 
     /// Looks up a Table 4-2 preset by name.

@@ -9,12 +9,12 @@
 
 use crate::error::{Error, Result};
 use crate::formulas::{hertz, tie_modes};
-use crate::input::{Obj, Range};
+use crate::input::Range;
 use crate::model::excitation::{Excitation, Point};
-use crate::presets::{Row, G_IN_S2};
+use crate::presets::G_IN_S2;
 use crate::sim::{ImpactSystem, Sample};
 use crate::solver::Ode;
-use crate::units::{Quantity, INCH, LBF, LB_PER_IN, LB_S2_PER_IN, LB_S_PER_IN};
+use crate::units::{INCH, LBF, LB_PER_IN, LB_S2_PER_IN, LB_S_PER_IN};
 
 /// Positions (7 bodies + 4 tie modes).
 pub const NQ: usize = 11;
@@ -83,24 +83,8 @@ const OM: Range = Range::new(1.0, 1e6);
 const ZE: Range = Range::new(0.0, 2.0);
 const PH: Range = Range::new(0.0, 5.0);
 
-macro_rules! rows43 {
-    ($($key:ident, $label:expr, $q:ident, $range:expr;)*) => {
-        /// The rows of Table 4-3 (and the reconstructed ones), for overrides and display.
-        pub const TABLE43_ROWS: &[Row] = &[$(Row { key: stringify!($key), label: $label, quantity: Quantity::$q, range: $range }),*];
-        impl Table43 {
-            /// Mutable access to a row by key.
-            pub fn field_mut(&mut self, key: &str) -> Option<&mut f64> {
-                match key { $(stringify!($key) => Some(&mut self.$key),)* _ => None }
-            }
-            /// A row's value by key.
-            pub fn field(&self, key: &str) -> Option<f64> {
-                match key { $(stringify!($key) => Some(self.$key),)* _ => None }
-            }
-        }
-    };
-}
-
-rows43! {
+crate::presets::param_table! {
+    Table43, TABLE43_ROWS, "The rows of Table 4-3 (and the reconstructed ones), for overrides and display.";
     wcar, "WCAR car body weight", Force, W;
     wtrf, "WTRF truck frame/bolster weight", Force, Range::new(0.0, 1e9);
     wsf, "WSF side frame weight, each side", Force, W;
@@ -170,18 +154,6 @@ impl Table43 {
                 ),
             )),
         }
-    }
-
-    /// Applies overrides of any row.
-    pub fn apply_overrides(&mut self, obj: &mut Obj<'_>) -> Result<()> {
-        for row in TABLE43_ROWS {
-            if let Some(v) = obj.q_opt(row.key, row.quantity, row.range)? {
-                if let Some(slot) = self.field_mut(row.key) {
-                    *slot = v;
-                }
-            }
-        }
-        Ok(())
     }
 
     /// Track stiffness under the wheel: pad, tie/ballast and ballast in series, N/m

@@ -15,7 +15,7 @@ use crate::model::profile::{Interp, Profile, MAX_POINTS};
 use crate::model::seven_dof::{SevenDof, Table43};
 use crate::model::Model;
 use crate::output::{Cell, Column, Grid, Output, Series, Table};
-use crate::presets::Table42;
+use crate::presets::{ParamTable, Table42};
 use crate::sim::{Method, RunSettings, Summary};
 use crate::solver::Settings;
 use crate::sweep::{self, FlatSpec};
@@ -35,10 +35,10 @@ const MODEL_READINGS: [&str; 4] = [
 ];
 
 /// The vehicle/track table of either model.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub enum VehicleTable {
     Four(Table42),
-    Seven(Table43),
+    Seven(Box<Table43>),
 }
 
 impl VehicleTable {
@@ -64,14 +64,14 @@ impl VehicleTable {
 pub fn vehicle_for_model(o: &mut Obj<'_>, default_4dof: &str) -> Result<VehicleTable> {
     match o.choice("model", &["4dof", "7dof"], "4dof")? {
         "7dof" => match o.obj_opt("vehicle_track")? {
-            None => Ok(VehicleTable::Seven(crate::model::seven_dof::amcoach())),
+            None => Ok(VehicleTable::Seven(Box::new(crate::model::seven_dof::amcoach()))),
             Some(mut vt) => {
                 let field = vt.path_of("preset");
                 let name = vt.str_opt("preset")?.unwrap_or("table4_3_amcoach");
                 let mut t = Table43::preset(name, &field)?;
                 t.apply_overrides(&mut vt)?;
                 vt.finish()?;
-                Ok(VehicleTable::Seven(t))
+                Ok(VehicleTable::Seven(Box::new(t)))
             }
         },
         _ => vehicle_track(o, default_4dof).map(VehicleTable::Four),

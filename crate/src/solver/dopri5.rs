@@ -204,13 +204,7 @@ pub fn integrate<const N: usize, S: Ode<N>>(
     sys.events(t, &y, &mut g_prev);
     let mut g1 = vec![0.0; nev];
     let mut h = (set.h_max).min((t_end - t0).abs()).max(1e-12) * 0.01;
-    let mut bps: Vec<f64> = breakpoints
-        .iter()
-        .copied()
-        .filter(|b| *b > t0 && *b < t_end)
-        .collect();
-    bps.sort_by(f64::total_cmp);
-    bps.push(t_end);
+    let bps = super::segment_ends(breakpoints, t0, t_end);
     let mut k1 = sys.rhs(t, &y);
     stats.rhs_evals += 1;
     let mut first = true;

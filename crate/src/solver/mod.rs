@@ -82,3 +82,16 @@ impl Default for Settings {
         }
     }
 }
+
+/// The ends of the integration segments: the breakpoints strictly inside (t0, t_end),
+/// sorted, then t_end.
+pub(crate) fn segment_ends(breakpoints: &[f64], t0: f64, t_end: f64) -> Vec<f64> {
+    let mut bps: Vec<f64> = breakpoints
+        .iter()
+        .copied()
+        .filter(|b| *b > t0 && *b < t_end)
+        .collect();
+    bps.sort_by(f64::total_cmp);
+    bps.push(t_end);
+    bps
+}

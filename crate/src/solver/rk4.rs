@@ -25,13 +25,7 @@ pub fn integrate<const N: usize, S: Ode<N>>(
             end_s: t_end,
         });
     }
-    let mut bps: Vec<f64> = breakpoints
-        .iter()
-        .copied()
-        .filter(|b| *b > t0 && *b < t_end)
-        .collect();
-    bps.sort_by(f64::total_cmp);
-    bps.push(t_end);
+    let bps = super::segment_ends(breakpoints, t0, t_end);
     let mut stats = Stats::default();
     let (mut t, mut y) = (t0, y0);
     for &seg in &bps {
