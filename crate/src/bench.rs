@@ -127,9 +127,21 @@ pub fn run(quick: bool) -> Result<Report> {
             sampled += 1;
         }
     }
-    let m7 = Model::Seven(crate::model::seven_dof::SevenDof::new(&crate::model::seven_dof::freight_on_concrete(), V_EPS_DEFAULT)?);
+    let m7 = Model::Seven(crate::model::seven_dof::SevenDof::new(
+        &crate::model::seven_dof::freight_on_concrete(),
+        V_EPS_DEFAULT,
+    )?);
     let t0 = Instant::now();
-    sweep::flat_grid(&m7, FlatShape::Rounded, t.rwhl, &lengths, &speeds, sweep::FLAT_POST_S, &rs, &mut |_| true)?;
+    sweep::flat_grid(
+        &m7,
+        FlatShape::Rounded,
+        t.rwhl,
+        &lengths,
+        &speeds,
+        sweep::FLAT_POST_S,
+        &rs,
+        &mut |_| true,
+    )?;
     let sweep_7dof_s = t0.elapsed().as_secs_f64();
     Ok(Report {
         sweep_7dof_s,
