@@ -128,8 +128,8 @@
     }
     var glue = document.querySelector("script[data-railimpact-glue]");
     if (!src) {
-      throw new Error('railimpact: worker "' + path + '" is not in this file; declare it in index.html as ' +
-        '<script type="text/x-railimpact-worker" src="' + path + '"></script>');
+      throw new Error('railimpact: worker "' + path + '" is not in this file; declare it in index.html ' +
+        'with a script element of type "text/x-railimpact-worker" and src "' + path + '"');
     }
     if (!glue || !loaderText) throw new Error("railimpact: the glue or the loader is not inlined in this file");
     var text = glue.textContent + "\n;\n" + loaderText + "\n;\n" + src.textContent + "\n//# sourceURL=" + path + "\n";
