@@ -112,7 +112,8 @@ fn add_display_meta(obj: &JsValue, out: &Output) {
         let values = Array::from(&values);
         for (i, s) in out.scalars.iter().enumerate() {
             let v = values.get(i as u32);
-            if !v.is_object() {
+            // the JSON lists the scalars in order; a mismatch is skipped, not mislabelled
+            if !v.is_object() || !same_key(&v, &s.key) {
                 continue;
             }
             let meta = column_meta(&Column::new(&s.key, &s.label, s.quantity));
@@ -124,7 +125,7 @@ fn add_display_meta(obj: &JsValue, out: &Output) {
         let tables = Array::from(&tables);
         for (i, t) in out.tables.iter().enumerate() {
             let tv = tables.get(i as u32);
-            if !tv.is_object() {
+            if !tv.is_object() || !same_key(&tv, &t.key) {
                 continue;
             }
             let meta: Array = t.columns.iter().map(column_meta).collect();
@@ -146,6 +147,13 @@ fn add_display_meta(obj: &JsValue, out: &Output) {
             set(&tv, "si_rows", &rows);
         }
     }
+}
+
+fn same_key(v: &JsValue, key: &str) -> bool {
+    Reflect::get(v, &JsValue::from_str("key"))
+        .ok()
+        .and_then(|k| k.as_string())
+        .is_some_and(|k| k == key)
 }
 
 fn copy_fields(from: &JsValue, to: &JsValue) {
@@ -251,7 +259,7 @@ pub fn validation_rows() -> JsValue {
 /// * `nominal_joint`: the Jenkins inputs the preset fills in (`jenkins` kind).
 #[wasm_bindgen(js_name = presetValues)]
 pub fn preset_values(name: &str) -> Result<JsValue, JsValue> {
-    use crate::presets::{self, Table42, TABLE42_ROWS};
+    use crate::presets::{self, ParamTable, Table42, TABLE42_ROWS};
     let row = |key: &str, label: &str, q: Quantity, v: f64| serde_json::json!({ "key": key, "label": label, "quantity": q, "value": v });
     let rows: Vec<serde_json::Value> = match name {
         "joint50" => {

@@ -1,0 +1,51 @@
+// The calculation worker: runs one scenario (or the validation table) per message, so
+// the page never waits on the solver. Created with railimpactWorker(), which posts the
+// compiled wasm module; the glue and loader are already in the Blob in the single file.
+if (typeof railimpactInit === "undefined") {
+  importScripts("../pkg/no-modules/railimpact.js", "../pkg/railimpact-loader.js");
+}
+const ready = railimpactInit();
+
+self.onmessage = async (e) => {
+  const msg = e.data || {};
+  const id = msg.id;
+  let wasm;
+  try {
+    wasm = await ready;
+  } catch (err) {
+    self.postMessage({ id, error: [{ field: "", message: String((err && err.message) || err) }] });
+    return;
+  }
+  try {
+    if (msg.op === "validate") {
+      self.postMessage({ id, result: wasm.validationRows() });
+      return;
+    }
+    let last = 0;
+    const out = wasm.runScenarioWithProgress(msg.text, (f) => {
+      const now = Date.now();
+      if (f >= 1 || now - last > 40) {
+        last = now;
+        self.postMessage({ id, progress: f });
+      }
+      return true;
+    });
+    self.postMessage({ id, result: out }, buffers(out));
+  } catch (err) {
+    self.postMessage({ id, error: Array.isArray(err) ? err : [{ field: "", message: String((err && err.message) || err) }] });
+  }
+};
+
+// the Float64Arrays of series and grids travel without a copy
+function buffers(out) {
+  const seen = new Set();
+  for (const group of [out && out.series, out && out.grids]) {
+    if (!group) continue;
+    for (const k of Object.keys(group)) {
+      for (const v of Object.values(group[k])) {
+        if (v instanceof Float64Array) seen.add(v.buffer);
+      }
+    }
+  }
+  return Array.from(seen);
+}

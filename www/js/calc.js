@@ -1,0 +1,136 @@
+// Where the calculations run. Closed-form kinds (jenkins, exceedance) run on the page
+// (microseconds); every time-domain kind runs in a worker, one per "channel": a new
+// request on a busy channel ends the old run (terminate) instead of queueing behind it.
+// Sweeps split their lengths over up to 4 workers.
+(function (RI) {
+  "use strict";
+  const WORKER = "js/calc-worker.js";
+  let wasm = null;
+  let nextId = 1;
+  const channels = {};
+
+  class Channel {
+    constructor(name) {
+      this.name = name;
+      this.worker = null;
+      this.job = null;
+    }
+
+    ensure() {
+      if (this.worker) return this.worker;
+      const w = railimpactWorker(WORKER);
+      w.onmessage = (e) => this.message(e.data || {});
+      w.onerror = (e) => {
+        e.preventDefault();
+        this.fail([{ field: "", message: "the calculation stopped: " + (e.message || "worker error") }], true);
+      };
+      this.worker = w;
+      return w;
+    }
+
+    message(m) {
+      const job = this.job;
+      if (!job || m.id !== job.id) return;
+      if ("progress" in m) {
+        if (job.onProgress) job.onProgress(m.progress);
+        return;
+      }
+      this.job = null;
+      if (m.error) job.reject(m.error);
+      else job.resolve(m.result);
+    }
+
+    fail(err, kill) {
+      const job = this.job;
+      this.job = null;
+      if (kill) this.stop();
+      if (job) job.reject(err);
+    }
+
+    stop() {
+      if (this.worker) this.worker.terminate();
+      this.worker = null;
+    }
+
+    run(msg, onProgress) {
+      if (this.job) this.cancel();
+      const id = nextId++;
+      return new Promise((resolve, reject) => {
+        this.job = { id, resolve, reject, onProgress };
+        this.ensure().postMessage(Object.assign({ id }, msg));
+      });
+    }
+
+    cancel() {
+      const job = this.job;
+      this.job = null;
+      this.stop(); // a wasm call cannot be interrupted from outside: end the worker
+      if (job) job.reject(RI.calc.CANCELLED);
+    }
+  }
+
+  function channel(name) {
+    return channels[name] || (channels[name] = new Channel(name));
+  }
+
+  RI.calc = {
+    CANCELLED: [{ field: "", message: "cancelled" }],
+
+    init(w) {
+      wasm = w;
+    },
+
+    isCancel: (e) => e === RI.calc.CANCELLED,
+
+    /** A closed-form scenario, on the page. Returns the result or throws [{field, message}]. */
+    runHere(doc) {
+      return wasm.runScenario(JSON.stringify(doc));
+    },
+
+    /** A scenario on worker channel `name`. */
+    run(name, doc, onProgress) {
+      return channel(name).run({ op: "run", text: JSON.stringify(doc) }, onProgress);
+    },
+
+    validate() {
+      return channel("validation").run({ op: "validate" });
+    },
+
+    cancel(name) {
+      if (channels[name]) channels[name].cancel();
+    },
+
+    workerCount() {
+      const n = navigator.hardwareConcurrency || 2;
+      return Math.max(1, Math.min(4, n));
+    },
+
+    /**
+     * Runs docs[k] on sweep worker k in parallel; onProgress(fraction over all,
+     * weights = cells of each doc). Resolves to the results in order.
+     */
+    parallel(docs, weights, onProgress) {
+      const total = weights.reduce((a, b) => a + b, 0) || 1;
+      const done = docs.map(() => 0);
+      const report = () => onProgress && onProgress(done.reduce((a, f, k) => a + f * weights[k], 0) / total);
+      return Promise.all(
+        docs.map((d, k) =>
+          RI.calc.run("sweep" + k, d, (f) => {
+            done[k] = f;
+            report();
+          }).then((r) => {
+            done[k] = 1;
+            report();
+            return r;
+          })
+        )
+      );
+    },
+
+    cancelParallel() {
+      Object.keys(channels).forEach((n) => {
+        if (n.indexOf("sweep") === 0) channels[n].cancel();
+      });
+    },
+  };
+})((window.RI = window.RI || {}));

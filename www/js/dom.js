@@ -1,0 +1,156 @@
+// DOM helpers shared by every file, under the one global namespace RI.
+// All text goes in through textContent / text nodes: never HTML strings.
+(function (RI) {
+  "use strict";
+
+  /** h("div", { class: "x", onclick: fn, dataset: {k: v} }, child, "text", [children]) */
+  RI.h = function (tag, props) {
+    const el = document.createElement(tag);
+    if (props) {
+      for (const k of Object.keys(props)) {
+        const v = props[k];
+        if (v === undefined || v === null || v === false) continue;
+        if (k === "class") el.className = v;
+        else if (k === "dataset") Object.assign(el.dataset, v);
+        else if (k.startsWith("on") && typeof v === "function") el.addEventListener(k.slice(2), v);
+        else if (k === "text") el.textContent = v;
+        else if (k in el && typeof v !== "string") el[k] = v;
+        else el.setAttribute(k, v === true ? "" : String(v));
+      }
+    }
+    for (let i = 2; i < arguments.length; i++) append(el, arguments[i]);
+    return el;
+  };
+
+  function append(el, c) {
+    if (c === undefined || c === null || c === false) return;
+    if (Array.isArray(c)) c.forEach((x) => append(el, x));
+    else if (c instanceof Node) el.appendChild(c);
+    else el.appendChild(document.createTextNode(String(c)));
+  }
+
+  RI.clear = function (el) {
+    while (el.firstChild) el.removeChild(el.firstChild);
+    return el;
+  };
+
+  RI.$ = (id) => document.getElementById(id);
+
+  RI.debounce = function (fn, ms) {
+    let t = 0;
+    const d = function () {
+      clearTimeout(t);
+      const args = arguments;
+      t = setTimeout(() => fn.apply(null, args), ms);
+    };
+    d.cancel = () => clearTimeout(t);
+    return d;
+  };
+
+  /**
+   * Number for people, as the core's reports print it: `sig` significant figures,
+   * trailing zeros dropped, scientific below 1e-3 and from 1e7. Never "NaN".
+   */
+  RI.fmt = function (x, sig) {
+    sig = sig || 4;
+    if (x === null || x === undefined || typeof x !== "number" || !isFinite(x)) return "—";
+    const a = Math.abs(x);
+    if (a === 0) return "0";
+    if (a < 1e-3 || a >= 1e7) {
+      return x.toExponential(sig - 1).replace(/\.?0+e/, "e").replace("e+", "e");
+    }
+    const dec = Math.max(0, sig - 1 - Math.floor(Math.log10(a)));
+    let s = x.toFixed(Math.min(dec, 20));
+    if (s.indexOf(".") >= 0) s = s.replace(/0+$/, "").replace(/\.$/, "");
+    if (s === "-0") s = "0";
+    return s;
+  };
+
+  // --- the error banner: one at a time, text only ---
+  RI.banner = {
+    show(text, kind) {
+      const b = RI.$("banner");
+      RI.$("banner-text").textContent = text;
+      b.className = "banner " + (kind || "error");
+      b.hidden = false;
+    },
+    hide() {
+      RI.$("banner").hidden = true;
+    },
+    get text() {
+      return RI.$("banner").hidden ? "" : RI.$("banner-text").textContent;
+    },
+  };
+
+  /** Saves a Blob as a file through an <a download> and a blob: URL (no network). */
+  RI.download = function (blob, name) {
+    const url = URL.createObjectURL(blob);
+    const a = RI.h("a", { href: url, download: name, class: "visually-hidden" });
+    document.body.appendChild(a);
+    a.click();
+    setTimeout(() => {
+      URL.revokeObjectURL(url);
+      a.remove();
+    }, 1000);
+  };
+
+  /** localStorage that never throws (private mode, disabled storage, file://). */
+  RI.store = {
+    get(k) {
+      try {
+        return window.localStorage ? window.localStorage.getItem(k) : null;
+      } catch (e) {
+        return null;
+      }
+    },
+    set(k, v) {
+      try {
+        if (window.localStorage) window.localStorage.setItem(k, v);
+      } catch (e) {
+        /* storage unavailable or full: the page works without it */
+      }
+    },
+  };
+
+  /** "inputs.excitations[0].length" -> ["inputs", "excitations", 0, "length"] */
+  RI.pathParts = function (path) {
+    const out = [];
+    path.split(".").forEach((p) => {
+      const m = p.split("[");
+      if (m[0]) out.push(m[0]);
+      for (let i = 1; i < m.length; i++) out.push(Number(m[i].replace("]", "")));
+    });
+    return out;
+  };
+
+  RI.getPath = function (obj, path) {
+    let o = obj;
+    for (const k of RI.pathParts(path)) {
+      if (o === null || typeof o !== "object") return undefined;
+      o = o[k];
+    }
+    return o;
+  };
+
+  /** Sets (or with value undefined deletes) a path, creating objects on the way. */
+  RI.setPath = function (obj, path, value) {
+    const parts = RI.pathParts(path);
+    let o = obj;
+    for (let i = 0; i < parts.length - 1; i++) {
+      const k = parts[i];
+      if (o[k] === null || typeof o[k] !== "object") {
+        if (value === undefined) return;
+        o[k] = typeof parts[i + 1] === "number" ? [] : {};
+      }
+      o = o[k];
+    }
+    const last = parts[parts.length - 1];
+    if (value === undefined) delete o[last];
+    else o[last] = value;
+  };
+
+  RI.clone = (x) => JSON.parse(JSON.stringify(x));
+
+  let uid = 0;
+  RI.uid = (prefix) => (prefix || "ri") + "-" + ++uid;
+})((window.RI = window.RI || {}));

@@ -1,0 +1,381 @@
+// Input fields bound to a path of a scenario document. A field shows the stored value
+// in the current unit system and writes what the user types back to the document:
+// "65" typed while US units are on is stored as "65 mph" (exact, readable in an
+// exported JSON), an empty field removes the key so the preset's value applies.
+// Toggling units re-renders from the stored value, so nothing drifts.
+(function (RI) {
+  "use strict";
+  const h = RI.h;
+  const U = RI.units;
+
+  /** A binding to `path` in every document `docs()` returns (the first is read). */
+  RI.bind = function (docs, path) {
+    return {
+      path,
+      get: () => RI.getPath(docs()[0], path),
+      set: (v) => docs().forEach((d) => RI.setPath(d, path, v)),
+    };
+  };
+
+  class Field {
+    constructor(spec, bind, onChange) {
+      this.spec = spec;
+      this.bind = bind;
+      this.path = bind.path;
+      this.onChange = onChange || (() => {});
+      this.error = "";
+      this.id = RI.uid("f");
+      this.msg = h("p", { class: "msg", hidden: true, id: this.id + "-msg" });
+      this.hint = h("p", { class: "hint", id: this.id + "-hint" });
+    }
+
+    shell(control) {
+      const s = this.spec;
+      const label = h("label", { for: this.id }, h("span", { class: "label" }, s.label), s.cite ? h("span", { class: "cite" }, s.cite) : null);
+      this.el = h("div", { class: "field" + (s.wide ? " wide" : ""), dataset: { path: this.path } }, label, control, this.hint, this.msg);
+      if (s.compact) {
+        // inside a table: the column header names it; the range is in the header's title
+        label.classList.add("visually-hidden");
+        this.hint.classList.add("visually-hidden");
+        this.el.classList.add("compact");
+      }
+      return this.el;
+    }
+
+    setError(message) {
+      this.error = message || "";
+      this.msg.textContent = this.error;
+      this.msg.hidden = !this.error;
+      this.el.classList.toggle("invalid", !!this.error);
+      if (this.input) this.input.setAttribute("aria-invalid", this.error ? "true" : "false");
+    }
+
+    changed() {
+      this.onChange(this);
+    }
+  }
+
+  /** A physical quantity. spec: { label, q, min, max (SI), def (SI default), cite, note } */
+  class QuantityField extends Field {
+    constructor(spec, bind, onChange) {
+      super(spec, bind, onChange);
+      this.input = h("input", {
+        id: this.id,
+        type: "text",
+        autocomplete: "off",
+        spellcheck: "false",
+        autocapitalize: "off",
+        enterkeyhint: "done",
+        "aria-describedby": this.id + "-hint " + this.id + "-msg",
+      });
+      this.unitEl = h("span", { class: "unit" });
+      this.input.addEventListener("input", () => this.read());
+      this.shell(h("div", { class: "control" }, this.input, this.unitEl));
+      this.render();
+    }
+
+    unitText() {
+      return this.spec.percent ? "%" : U.unit(this.spec.q);
+    }
+
+    toDisplay(si) {
+      return this.spec.percent ? si * 100 : U.toDisplay(si, this.spec.q);
+    }
+
+    parseText(text) {
+      if (this.spec.percent) {
+        const t = text.replace(/%\s*$/, "").trim();
+        const x = /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(t) ? Number(t) : NaN;
+        if (!isFinite(x)) throw [{ field: this.path, message: this.path + ": '" + text.slice(0, 24) + "' is not a number (percent)" }];
+        return { si: x / 100, doc: x / 100 };
+      }
+      const si = U.parse(text, this.spec.q, this.path);
+      const bare = /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(text);
+      const unit = U.unit(this.spec.q);
+      // bare numbers are stored with the display unit they were typed in
+      return { si, doc: bare ? (unit ? text + " " + unit : si) : text };
+    }
+
+    read() {
+      const text = this.input.value.trim();
+      if (!text) {
+        this.bind.set(undefined);
+        this.setError("");
+        this.changed();
+        return;
+      }
+      let r;
+      try {
+        r = this.parseText(text);
+      } catch (e) {
+        this.setError(RI.errorText(e));
+        this.changed();
+        return;
+      }
+      const s = this.spec;
+      if ((s.min !== undefined && r.si < s.min) || (s.max !== undefined && r.si > s.max)) {
+        this.setError("Out of range: allowed " + this.rangeText() + ".");
+      } else {
+        this.setError("");
+      }
+      this.bind.set(r.doc);
+      this.changed();
+    }
+
+    /** The stored value in SI (NaN when unset or unreadable). */
+    si() {
+      const v = this.bind.get();
+      if (v === undefined || v === null) return NaN;
+      return U.docToSi(v, this.spec.q || "dimensionless", this.path);
+    }
+
+    rangeText() {
+      const s = this.spec;
+      if (s.min === undefined || s.max === undefined) return "";
+      return RI.fmt(this.toDisplay(s.min)) + " to " + RI.fmt(this.toDisplay(s.max)) + (this.unitText() ? " " + this.unitText() : "");
+    }
+
+    render() {
+      const s = this.spec;
+      this.unitEl.textContent = this.unitText();
+      this.unitEl.hidden = !this.unitText();
+      const v = this.bind.get();
+      this.input.value = v === undefined || v === null ? "" : RI.fmt(this.toDisplay(this.si()), 6);
+      const def = typeof s.def === "function" ? s.def() : s.def;
+      this.input.placeholder = typeof def === "number" ? RI.fmt(this.toDisplay(def), 6) : s.placeholder || "";
+      const bits = [];
+      if (this.rangeText()) bits.push(this.rangeText());
+      if (typeof def === "number") bits.push((s.defLabel || "preset") + " " + RI.fmt(this.toDisplay(def), 4) + (this.unitText() ? " " + this.unitText() : ""));
+      if (s.note) bits.push(s.note);
+      this.hint.textContent = bits.join(" · ");
+    }
+  }
+
+  /** A whole number. spec: { label, min, max, def } */
+  class CountField extends Field {
+    constructor(spec, bind, onChange) {
+      super(spec, bind, onChange);
+      this.input = h("input", { id: this.id, type: "text", inputmode: "numeric", autocomplete: "off", "aria-describedby": this.id + "-hint " + this.id + "-msg" });
+      this.input.addEventListener("input", () => {
+        const t = this.input.value.trim();
+        if (!t) {
+          this.bind.set(undefined);
+          this.setError("");
+        } else if (!/^\d+$/.test(t)) {
+          this.setError("Expected a whole number.");
+        } else {
+          const n = Number(t);
+          this.setError(n < spec.min || n > spec.max ? "Out of range: allowed " + spec.min + " to " + spec.max + "." : "");
+          this.bind.set(n);
+        }
+        this.changed();
+      });
+      this.shell(h("div", { class: "control" }, this.input));
+      this.render();
+    }
+
+    value() {
+      const v = this.bind.get();
+      return typeof v === "number" ? v : this.spec.def;
+    }
+
+    render() {
+      const v = this.bind.get();
+      this.input.value = typeof v === "number" ? String(v) : "";
+      this.input.placeholder = this.spec.def !== undefined ? String(this.spec.def) : "";
+      this.hint.textContent = this.spec.min + " to " + this.spec.max + (this.spec.note ? " · " + this.spec.note : "");
+    }
+  }
+
+  /** A list of quantities typed as "1, 2, 3" (each may carry its own unit). */
+  class ListField extends Field {
+    constructor(spec, bind, onChange) {
+      super(spec, bind, onChange);
+      this.input = h("input", { id: this.id, type: "text", autocomplete: "off", spellcheck: "false", autocapitalize: "off", "aria-describedby": this.id + "-hint " + this.id + "-msg" });
+      this.unitEl = h("span", { class: "unit" });
+      this.input.addEventListener("input", () => this.read());
+      this.shell(h("div", { class: "control" }, this.input, this.unitEl));
+      this.render();
+    }
+
+    read() {
+      const parts = this.input.value.split(/[,;]+/).map((s) => s.trim()).filter(Boolean);
+      if (!parts.length) {
+        this.bind.set(undefined);
+        this.setError("");
+        this.changed();
+        return;
+      }
+      const out = [];
+      const unit = U.unit(this.spec.q);
+      for (let i = 0; i < parts.length; i++) {
+        const t = parts[i];
+        let si;
+        try {
+          si = U.parse(t, this.spec.q, this.path + "[" + i + "]");
+        } catch (e) {
+          this.setError(RI.errorText(e));
+          this.changed();
+          return;
+        }
+        const s = this.spec;
+        if ((s.min !== undefined && si < s.min) || (s.max !== undefined && si > s.max)) {
+          this.setError("Item " + (i + 1) + " is out of range: allowed " + RI.fmt(U.toDisplay(s.min, s.q)) + " to " + RI.fmt(U.toDisplay(s.max, s.q)) + " " + unit + ".");
+          this.changed();
+          return;
+        }
+        const bare = /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(t);
+        out.push(bare ? (unit ? t + " " + unit : si) : t);
+      }
+      if (this.spec.maxLen && out.length > this.spec.maxLen) {
+        this.setError("At most " + this.spec.maxLen + " values.");
+        this.changed();
+        return;
+      }
+      this.setError("");
+      this.bind.set(out);
+      this.changed();
+    }
+
+    values() {
+      const v = this.bind.get();
+      const list = Array.isArray(v) ? v : typeof this.spec.def === "function" ? this.spec.def() : this.spec.def || [];
+      return list.map((x) => U.docToSi(x, this.spec.q, this.path));
+    }
+
+    render() {
+      const unit = U.unit(this.spec.q);
+      this.unitEl.textContent = unit;
+      this.unitEl.hidden = !unit;
+      const v = this.bind.get();
+      const show = (list) => list.map((x) => RI.fmt(U.toDisplay(U.docToSi(x, this.spec.q, this.path), this.spec.q), 6)).join(", ");
+      this.input.value = Array.isArray(v) ? show(v) : "";
+      const def = typeof this.spec.def === "function" ? this.spec.def() : this.spec.def;
+      this.input.placeholder = def ? show(def) : "";
+      const bits = ["comma-separated"];
+      if (this.spec.min !== undefined) bits.push(RI.fmt(U.toDisplay(this.spec.min, this.spec.q)) + " to " + RI.fmt(U.toDisplay(this.spec.max, this.spec.q)) + (unit ? " " + unit : ""));
+      if (this.spec.maxLen) bits.push("up to " + this.spec.maxLen + " values");
+      if (this.spec.note) bits.push(this.spec.note);
+      this.hint.textContent = bits.join(" · ");
+    }
+  }
+
+  /** One of a list. spec: { label, options: [[value, text]], def } */
+  class SelectField extends Field {
+    constructor(spec, bind, onChange) {
+      super(spec, bind, onChange);
+      this.input = h("select", { id: this.id, "aria-describedby": this.id + "-hint " + this.id + "-msg" }, spec.options.map((o) => h("option", { value: o[0] }, o[1])));
+      this.input.addEventListener("change", () => {
+        this.bind.set(this.input.value);
+        this.setError("");
+        this.changed();
+      });
+      this.shell(h("div", { class: "control" }, this.input));
+      this.render();
+    }
+
+    value() {
+      const v = this.bind.get();
+      return typeof v === "string" ? v : this.spec.def;
+    }
+
+    render() {
+      const v = this.value();
+      const known = this.spec.options.some((o) => o[0] === v);
+      this.input.value = known ? v : this.spec.def;
+      this.hint.textContent = this.spec.note || "";
+      this.hint.hidden = !this.spec.note;
+    }
+  }
+
+  /** A yes/no. spec: { label, def } */
+  class CheckField extends Field {
+    constructor(spec, bind, onChange) {
+      super(spec, bind, onChange);
+      this.input = h("input", { id: this.id, type: "checkbox" });
+      this.input.addEventListener("change", () => {
+        this.bind.set(this.input.checked);
+        this.changed();
+      });
+      const label = h("label", { for: this.id, class: "check" }, this.input, h("span", { class: "label" }, spec.label), spec.cite ? h("span", { class: "cite" }, spec.cite) : null);
+      this.el = h("div", { class: "field check-field", dataset: { path: this.path } }, label, this.hint, this.msg);
+      this.render();
+    }
+
+    value() {
+      const v = this.bind.get();
+      return typeof v === "boolean" ? v : this.spec.def;
+    }
+
+    render() {
+      this.input.checked = this.value();
+      this.hint.textContent = this.spec.note || "";
+      this.hint.hidden = !this.spec.note;
+    }
+  }
+
+  /** Free text (a CSV profile). */
+  class TextAreaField extends Field {
+    constructor(spec, bind, onChange) {
+      super(spec, bind, onChange);
+      this.input = h("textarea", { id: this.id, rows: spec.rows || 8, spellcheck: "false", autocapitalize: "off", wrap: "off", "aria-describedby": this.id + "-hint " + this.id + "-msg" });
+      this.input.addEventListener("input", () => {
+        this.bind.set(this.input.value);
+        this.setError("");
+        this.changed();
+      });
+      this.shell(h("div", { class: "control" }, this.input));
+      this.el.classList.add("wide");
+      this.render();
+    }
+
+    value() {
+      const v = this.bind.get();
+      return typeof v === "string" ? v : "";
+    }
+
+    render() {
+      this.input.value = this.value();
+      this.hint.textContent = this.spec.note || "";
+    }
+  }
+
+  /** A short text (a class name). */
+  class TextField extends Field {
+    constructor(spec, bind, onChange) {
+      super(spec, bind, onChange);
+      this.input = h("input", { id: this.id, type: "text", autocomplete: "off", maxlength: "80", "aria-describedby": this.id + "-msg" });
+      this.input.addEventListener("input", () => {
+        const t = this.input.value.trim();
+        this.bind.set(t ? t : undefined);
+        this.changed();
+      });
+      this.shell(h("div", { class: "control" }, this.input));
+      this.render();
+    }
+
+    render() {
+      const v = this.bind.get();
+      this.input.value = typeof v === "string" ? v : "";
+      const def = typeof this.spec.def === "function" ? this.spec.def() : this.spec.def;
+      this.input.placeholder = def || "";
+    }
+  }
+
+  /** The message of a core error ([{field, message}], Error or string). */
+  RI.errorText = function (e) {
+    if (Array.isArray(e)) return e.map((x) => (x && x.message) || String(x)).join("; ");
+    if (e && e.message) return e.message;
+    return String(e);
+  };
+
+  RI.fields = {
+    quantity: (spec, bind, cb) => new QuantityField(spec, bind, cb),
+    count: (spec, bind, cb) => new CountField(spec, bind, cb),
+    list: (spec, bind, cb) => new ListField(spec, bind, cb),
+    select: (spec, bind, cb) => new SelectField(spec, bind, cb),
+    check: (spec, bind, cb) => new CheckField(spec, bind, cb),
+    textarea: (spec, bind, cb) => new TextAreaField(spec, bind, cb),
+    text: (spec, bind, cb) => new TextField(spec, bind, cb),
+  };
+})((window.RI = window.RI || {}));

@@ -1,0 +1,377 @@
+// Section 2, wheel flat: one impact (kind "impact", flat excitation), the flat length ×
+// speed sweep (kind "flat_sweep", split over workers by lengths) drawn as a heatmap
+// against editable alarm levels, and the lift-off critical speed (kind "liftoff").
+// One vehicle/track setting feeds all three.
+(function (RI) {
+  "use strict";
+  const h = RI.h;
+  const R = RI.results;
+  const SPEED = [0.01, 150];
+  const INCH = 0.0254;
+  const MPH = 0.44704;
+
+  // FRA Safety Advisory 2023-04 wheel impact load detector levels, and a 200 kN one
+  const DEFAULT_ALARMS = ["80 kip", "90 kip", "200 kN"];
+  const extras = { alarms: DEFAULT_ALARMS.slice(), view: "peak_wheel_rail" };
+
+  const isFlatImpact = (d) => d.kind === "impact" && Array.isArray(d.inputs && d.inputs.excitations) && d.inputs.excitations[0] && (d.inputs.excitations[0].type || "flat") === "flat";
+
+  function alarms() {
+    const list = Array.isArray(extras.alarms) ? extras.alarms : DEFAULT_ALARMS;
+    // labelled in display units, with the unit it was entered in when that differs
+    return list
+      .map((a) => [RI.units.docToSi(a, "force", "alarms"), a])
+      .filter((a) => isFinite(a[0]) && a[0] > 0)
+      .map((a) => {
+        const shown = RI.units.fmt(a[0], "force");
+        const typed = typeof a[1] === "string" ? a[1].trim() : "";
+        const own = typed && !typed.endsWith(" " + RI.units.unit("force"));
+        return [a[0], own ? typed + " (" + shown + ")" : shown];
+      });
+  }
+
+  function linspace(a, b, n) {
+    if (n <= 1) return [a];
+    const out = [];
+    for (let i = 0; i < n; i++) out.push(a + ((b - a) * i) / (n - 1));
+    return out;
+  }
+
+  function impactPanel() {
+    const p = new RI.Panel({
+      key: "flat_impact",
+      title: "One flat impact",
+      cite: "Section 4.3, Figs 4-8/4-9",
+      intro: "Force history of a single passage of the flat; updates as you type.",
+      doc: RI.presets.flat_loaded_40mph,
+      auto: true,
+      delay: 400,
+      wide: true,
+      file: "flat-impact",
+      exec: (doc, prog) => RI.calc.run("flat", doc, prog),
+      render: (pn) => {
+        const r = pn.result;
+        RI.clear(pn.out);
+        pn.out.appendChild(R.big(r, ["peak_wheel_rail", "impact_factor", "peak_tie_plate"]));
+        pn.out.appendChild(pn.chart.el);
+        pn.out.appendChild(R.values(r, ["min_wheel_rail", "zero_load_time", "pulse", "t_peak_wheel_rail", "peak_ballast", "static_wheel_load", "speed"]));
+        const z = R.findTable(r, "zero_load_intervals");
+        if (z && z.si_rows.length) pn.out.appendChild(R.table(z));
+        pn.out.appendChild(R.warnings(r) || h("span"));
+        pn.out.appendChild(R.readings(r) || h("span"));
+        pn.chart.set(RI.lineChart(() => pn.result && pn.result.series.forces, { ykeys: ["wheel_rail", "tie_plate"], title: "Flat impact: forces", yLabel: "Force", hlines: alarms }));
+      },
+    });
+    p.chart = RI.charts.create({ label: "Force history of the flat impact", file: "flat-forces" });
+    const g = p.group("Flat and speed");
+    const e = "inputs.excitations[0].";
+    p.field(g, "quantity", "inputs.speed", { label: "Speed", q: "speed", min: SPEED[0], max: SPEED[1], cite: "Section 4.3" });
+    p.field(g, "select", e + "shape", {
+      label: "Flat shape",
+      cite: "Eqs 8-9",
+      options: [
+        ["rounded", "rounded (worn), BR depth L²/16R"],
+        ["fresh", "freshly slid (chord)"],
+      ],
+      def: "rounded",
+    });
+    // the flat is given by its length or by its depth, never both
+    const mode = h("select", { id: RI.uid("mode") }, h("option", { value: "length" }, "by length L"), h("option", { value: "depth" }, "by depth"));
+    const modeField = h("div", { class: "field" }, h("label", { for: mode.id }, h("span", { class: "label" }, "Flat given"), h("span", { class: "cite" }, "Eq 9")), h("div", { class: "control" }, mode));
+    g.appendChild(modeField);
+    const len = p.field(g, "quantity", e + "length", { label: "Flat length L", q: "length", min: 1e-5, max: 5, def: 2 * INCH, defLabel: "default", cite: "Section 4.3", note: "up to the wheel radius" });
+    const dep = p.field(g, "quantity", e + "depth", { label: "Flat depth", q: "length", note: "up to the depth of a flat as long as the wheel radius", placeholder: "from L", cite: "Eqs 8-9" });
+    const syncMode = () => {
+      const byDepth = RI.getPath(p.doc, e + "depth") !== undefined;
+      mode.value = byDepth ? "depth" : "length";
+      len.el.hidden = byDepth;
+      dep.el.hidden = !byDepth;
+    };
+    mode.addEventListener("change", () => {
+      if (mode.value === "depth") {
+        RI.setPath(p.doc, e + "length", undefined);
+        if (RI.getPath(p.doc, e + "depth") === undefined) RI.setPath(p.doc, e + "depth", "0.01 in");
+      } else {
+        RI.setPath(p.doc, e + "depth", undefined);
+      }
+      len.setError("");
+      dep.setError("");
+      len.render();
+      dep.render();
+      syncMode();
+      p.changed();
+    });
+    p.o.onLoad = syncMode;
+    syncMode();
+    const a = p.group("Advanced", { advanced: true });
+    p.field(a, "check", e + "repeat", { label: "Repeat once per wheel revolution", def: false, cite: "IMPWHL" });
+    p.field(a, "quantity", "inputs.duration", { label: "Simulated time", q: "time", min: 1e-4, max: 60, placeholder: "flat + 20 ms", cite: "Section 4.1" });
+    return p;
+  }
+
+  function sweepPanel() {
+    let t0 = 0;
+    const p = new RI.Panel({
+      key: "flat_sweep",
+      title: "Flat length × speed sweep",
+      cite: "Figs 4-10/4-11",
+      intro: "Peak force for every flat length and speed, against wheel impact load detector alarm levels (FRA Safety Advisory 2023-04: 80 and 90 kip). Dots mark cells where the wheel leaves the rail.",
+      doc: RI.presets.flat_sweep,
+      runLabel: "Run sweep",
+      cancellable: true,
+      wide: true,
+      file: "flat-sweep",
+      exec: (doc, prog) => {
+        t0 = performance.now();
+        return runSweep(p, doc, prog);
+      },
+      onCancel: () => RI.calc.cancelParallel(),
+      doneText: (r) => r.cells + " cells in " + ((performance.now() - t0) / 1000).toFixed(2) + " s on " + r.workers + " worker" + (r.workers > 1 ? "s" : ""),
+      render: (pn) => {
+        const r = pn.result;
+        RI.clear(pn.out);
+        const view = extras.view === "peak_tie_plate" ? "peak_tie_plate" : "peak_wheel_rail";
+        const g = r.grids[view];
+        const z = g[g.z.si_key];
+        let max = -Infinity;
+        for (let i = 0; i < z.length; i++) if (z[i] > max) max = z[i];
+        const zl = r.grids.zero_load[r.grids.zero_load.z.si_key];
+        let nz = 0;
+        for (let i = 0; i < zl.length; i++) if (zl[i]) nz++;
+        const bits = [h("div", { class: "big", dataset: { key: "grid_max", si: String(max) } }, h("span", { class: "big-label" }, "Highest " + g.z.label.toLowerCase()), h("span", { class: "big-value" }, RI.units.fmt(max, "force")))];
+        alarms().forEach((al) => {
+          let n = 0;
+          for (let i = 0; i < z.length; i++) if (z[i] >= al[0]) n++;
+          bits.push(h("div", { class: "big" }, h("span", { class: "big-label" }, "Cells at or above " + al[1]), h("span", { class: "big-value" }, n + " of " + z.length)));
+        });
+        bits.push(h("div", { class: "big" }, h("span", { class: "big-label" }, "Cells with zero load"), h("span", { class: "big-value" }, String(nz))));
+        pn.out.appendChild(h("div", { class: "bigs" }, bits));
+        pn.out.appendChild(pn.chart.el);
+        pn.out.appendChild(R.readings(r) || h("span"));
+        pn.chart.set(RI.heatChart(() => pn.result && pn.result.grids[view], { levels: alarms, mark: () => pn.result.grids.zero_load }));
+      },
+    });
+    p.chart = RI.charts.create({ label: "Heatmap of peak force over flat length and speed", file: "flat-sweep", tall: true });
+    const g = p.group("Grid");
+    p.field(g, "select", "inputs.shape", {
+      label: "Flat shape",
+      cite: "Eqs 8-9",
+      options: [
+        ["rounded", "rounded (worn)"],
+        ["fresh", "freshly slid"],
+      ],
+      def: "rounded",
+    });
+    p.field(g, "quantity", "inputs.length_min", { label: "Shortest flat", q: "length", min: 1e-4, max: 5, def: 0.5 * INCH, defLabel: "default", cite: "Fig 4-11" });
+    p.field(g, "quantity", "inputs.length_max", { label: "Longest flat", cite: "Fig 4-11", q: "length", min: 1e-4, max: 5, def: 4 * INCH, defLabel: "default" });
+    p.field(g, "count", "inputs.length_count", { label: "Number of lengths", cite: "grid rows", min: 1, max: 2000, def: 8 });
+    p.field(g, "quantity", "inputs.speed_min", { label: "Lowest speed", cite: "Figs 4-10/4-11", q: "speed", min: SPEED[0], max: SPEED[1], def: 5 * MPH, defLabel: "default" });
+    p.field(g, "quantity", "inputs.speed_max", { label: "Highest speed", cite: "Figs 4-10/4-11", q: "speed", min: SPEED[0], max: SPEED[1], def: 100 * MPH, defLabel: "default" });
+    p.field(g, "count", "inputs.speed_count", { label: "Number of speeds", cite: "grid columns", min: 1, max: 2000, def: 20, note: "at most 250,000 cells" });
+    const ag = p.group("Alarm levels and view");
+    const ext = () => [extras];
+    const al = RI.fields.list({ label: "Alarm levels", q: "force", min: 1, max: 1e8, maxLen: 8, def: DEFAULT_ALARMS, cite: "FRA SA 2023-04", note: "drawn as boundaries on the map" }, RI.bind(ext, "alarms"), () => {
+      RI.state.save();
+      if (p.result) p.o.render(p);
+      RI.sections.flat.redrawImpact();
+    });
+    ag.appendChild(al.el);
+    p.adopt(al);
+    const view = RI.fields.select(
+      {
+        label: "Show",
+        options: [
+          ["peak_wheel_rail", "peak wheel/rail force"],
+          ["peak_tie_plate", "peak tie-plate force"],
+        ],
+        def: "peak_wheel_rail",
+      },
+      RI.bind(ext, "view"),
+      () => {
+        RI.state.save();
+        if (p.result) p.o.render(p);
+      }
+    );
+    ag.appendChild(view.el);
+    p.extraFields = [al, view];
+    return p;
+  }
+
+  /** Checks the sweep's inputs with a one-cell run, then runs its lengths split over workers. */
+  async function runSweep(p, doc, prog) {
+    const inp = doc.inputs || {};
+    const pre = RI.clone(doc);
+    pre.inputs.length_count = 1;
+    pre.inputs.speed_count = 1;
+    RI.calc.runHere(pre); // throws [{field, message}] naming the user's own fields
+    const si = (k, q, d) => (inp[k] === undefined ? d : RI.units.docToSi(inp[k], q, "inputs." + k));
+    const lengths = linspace(si("length_min", "length", 0.5 * INCH), si("length_max", "length", 4 * INCH), typeof inp.length_count === "number" ? inp.length_count : 8);
+    const speeds = linspace(si("speed_min", "speed", 5 * MPH), si("speed_max", "speed", 100 * MPH), typeof inp.speed_count === "number" ? inp.speed_count : 20);
+    if (lengths.length * speeds.length > 250000) throw [{ field: "inputs.speed_count", message: "inputs.speed_count: " + lengths.length * speeds.length + " cells requested; at most 250000 per sweep" }];
+    const nw = Math.min(RI.calc.workerCount(), lengths.length);
+    const docs = [];
+    const idx = [];
+    for (let k = 0; k < nw; k++) {
+      const ids = [];
+      for (let i = k; i < lengths.length; i += nw) ids.push(i); // interleaved: equal work
+      const d = RI.clone(doc);
+      ["length_min", "length_max", "length_count", "speed_min", "speed_max", "speed_count"].forEach((key) => delete d.inputs[key]);
+      d.inputs.lengths = ids.map((i) => lengths[i]);
+      d.inputs.speeds = speeds;
+      docs.push(d);
+      idx.push(ids);
+    }
+    let parts;
+    try {
+      parts = await RI.calc.parallel(
+        docs,
+        idx.map((ids) => ids.length),
+        prog
+      );
+    } catch (e) {
+      RI.calc.cancelParallel();
+      throw e;
+    }
+    // reassemble: grid z[j * nx + i], j = length index, i = speed index
+    const out = parts[0];
+    const nx = speeds.length;
+    Object.keys(out.grids).forEach((gk) => {
+      const g = out.grids[gk];
+      const z = new Float64Array(lengths.length * nx);
+      parts.forEach((part, k) => {
+        const pz = part.grids[gk][g.z.si_key];
+        idx[k].forEach((i, jj) => z.set(pz.subarray(jj * nx, (jj + 1) * nx), i * nx));
+      });
+      g[g.z.si_key] = z;
+      g[g.y.si_key] = Float64Array.from(lengths);
+      g.ny = lengths.length;
+    });
+    delete out.series.peak_vs_speed; // per worker; the grid holds it all
+    out.cells = lengths.length * nx;
+    out.workers = nw;
+    return out;
+  }
+
+  function liftoffPanel() {
+    const p = new RI.Panel({
+      key: "flat_liftoff",
+      title: "Lift-off (zero-load) critical speed",
+      cite: "Section 4.3, zero-load table",
+      intro: "The lowest speed at which the wheel leaves the rail after the flat, for each flat length.",
+      doc: RI.presets.liftoff_loaded,
+      runLabel: "Find speeds",
+      cancellable: true,
+      file: "liftoff",
+      exec: (doc, prog) => RI.calc.run("liftoff", doc, prog),
+      onCancel: () => RI.calc.cancel("liftoff"),
+      render: (pn) => {
+        const r = pn.result;
+        RI.clear(pn.out);
+        const t = R.findTable(r, "liftoff");
+        if (t) pn.out.appendChild(R.table(t));
+        pn.out.appendChild(pn.chart.el);
+        pn.out.appendChild(R.warnings(r) || h("span"));
+        pn.out.appendChild(R.readings(r) || h("span"));
+        const s = r.series.liftoff;
+        pn.chart.set(s && s[s.x.si_key].length ? RI.lineChart(() => pn.result.series.liftoff, { title: "Lift-off critical speed" }) : null);
+      },
+    });
+    p.chart = RI.charts.create({ label: "Lift-off critical speed versus flat length", file: "liftoff" });
+    const g = p.group("Flats and speed range");
+    p.field(g, "select", "inputs.shape", {
+      label: "Flat shape",
+      cite: "Eqs 8-9",
+      options: [
+        ["rounded", "rounded (worn)"],
+        ["fresh", "freshly slid"],
+      ],
+      def: "rounded",
+    });
+    p.field(g, "list", "inputs.lengths", { label: "Flat lengths", q: "length", min: 1e-4, max: 5, maxLen: 200, note: "each up to the wheel radius", def: ["1 in", "2 in", "3 in"], cite: "Section 4.3" });
+    p.field(g, "quantity", "inputs.speed_min", { label: "Lowest speed scanned", cite: "Section 4.3", q: "speed", min: SPEED[0], max: SPEED[1], def: 2 * MPH, defLabel: "default" });
+    p.field(g, "quantity", "inputs.speed_max", { label: "Highest speed scanned", cite: "Section 4.3", q: "speed", min: SPEED[0], max: SPEED[1], def: 120 * MPH, defLabel: "default" });
+    const a = p.group("Advanced", { advanced: true });
+    p.field(a, "count", "inputs.scan_count", { label: "Scan points", cite: "then bisection", min: 2, max: 2000, def: 60 });
+    p.field(a, "quantity", "inputs.tolerance", { label: "Speed tolerance", cite: "bisection", q: "speed", min: 1e-4, max: 10, def: 0.05 * MPH, defLabel: "default" });
+    return p;
+  }
+
+  let imp = null;
+
+  RI.sections = RI.sections || {};
+  RI.sections.flat = {
+    build() {
+      imp = impactPanel();
+      const sw = sweepPanel();
+      const lo = liftoffPanel();
+      const docs = () => [imp.doc, sw.doc, lo.doc];
+      const root = RI.$("flat-panels");
+      // one vehicle/track setting for all three calculations
+      const card = h("article", { class: "panel vehicle-card", id: "panel-flat-vehicle" }, h("header", { class: "panel-head" }, h("h3", null, "Vehicle and track", h("span", { class: "cite" }, "Table 4-2")), h("p", { class: "panel-intro" }, "Used by the impact, the sweep and the lift-off speeds below.")));
+      const box = h("div", { class: "field-grid" });
+      card.appendChild(box);
+      const v = RI.vehicle.build(
+        box,
+        docs,
+        () => {
+          imp.changed();
+          sw.changed();
+          lo.changed();
+        },
+        ["table4_2_flat", "table4_2_flat_empty"],
+        "table4_2_flat"
+      );
+      [imp, sw, lo].forEach((pn) => {
+        v.fields.forEach((f) => pn.adopt(f));
+        const prev = pn.o.onLoad;
+        pn.o.onLoad = () => {
+          if (prev) prev();
+          // a loaded document brings its vehicle: every flat calculation uses it
+          const vt = pn.doc.inputs && pn.doc.inputs.vehicle_track;
+          [imp, sw, lo].forEach((o) => o !== pn && RI.setPath(o.doc, "inputs.vehicle_track", vt ? RI.clone(vt) : undefined));
+          v.refresh();
+        };
+      });
+      const sel = h(
+        "select",
+        { id: "flat-preset", "aria-label": "Flat preset" },
+        h("option", { value: "loaded" }, "Loaded 100-ton car, 2 in rounded flat, 40 mph"),
+        h("option", { value: "empty" }, "Empty car, 1 in rounded flat, 55 mph (Fig 4-9)")
+      );
+      const load = () => {
+        const empty = sel.value === "empty";
+        imp.load(empty ? RI.presets.flat_1in_empty_55mph : RI.presets.flat_loaded_40mph);
+        const sd = RI.clone(RI.presets.flat_sweep);
+        sd.inputs.vehicle_track = { preset: empty ? "table4_2_flat_empty" : "table4_2_flat" };
+        sw.load(sd);
+        lo.load(empty ? RI.presets.liftoff_empty : RI.presets.liftoff_loaded);
+        imp.run();
+        RI.state.save();
+      };
+      root.appendChild(h("div", { class: "preset-bar" }, h("div", { class: "preset-row" }, h("label", { for: "flat-preset" }, "Preset"), sel, h("button", { type: "button", class: "btn primary", onclick: load }, "Load preset"))));
+      root.appendChild(card);
+      root.appendChild(imp.el);
+      root.appendChild(sw.el);
+      root.appendChild(lo.el);
+      RI.state.register("flat", "flat_impact", imp, isFlatImpact);
+      RI.state.register("flat", "flat_sweep", sw, (d) => d.kind === "flat_sweep");
+      RI.state.register("flat", "flat_liftoff", lo, (d) => d.kind === "liftoff");
+      RI.state.extra(
+        "flat",
+        () => RI.clone(extras),
+        (x) => {
+          if (!x || typeof x !== "object") return;
+          if (Array.isArray(x.alarms) && x.alarms.length <= 8 && x.alarms.every((a) => typeof a === "string" || typeof a === "number")) extras.alarms = x.alarms.slice();
+          if (x.view === "peak_wheel_rail" || x.view === "peak_tie_plate") extras.view = x.view;
+          sw.extraFields.forEach((f) => f.render());
+        }
+      );
+      RI.units.onChange(() => sw.extraFields.forEach((f) => f.render()));
+      this.panels = [imp, sw, lo];
+    },
+
+    redrawImpact() {
+      if (imp && imp.result) imp.chart.set(RI.lineChart(() => imp.result && imp.result.series.forces, { ykeys: ["wheel_rail", "tie_plate"], title: "Flat impact: forces", yLabel: "Force", hlines: alarms }));
+    },
+  };
+})((window.RI = window.RI || {}));

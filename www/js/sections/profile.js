@@ -1,0 +1,194 @@
+// Section 3, measured profile: paste or upload a CSV (distance, deviation), see it
+// plotted, simulate its passage (kind "impact" with a profile excitation). The core
+// reads the CSV; the preview here only plots what it can split into two numbers.
+(function (RI) {
+  "use strict";
+  const h = RI.h;
+  const R = RI.results;
+  const E = "inputs.excitations[0].";
+  const MAX_FILE = 32 * 1024 * 1024;
+  const MAX_PREVIEW = 20000;
+
+  const isProfile = (d) => d.kind === "impact" && Array.isArray(d.inputs && d.inputs.excitations) && d.inputs.excitations[0] && d.inputs.excitations[0].type === "profile";
+
+  /** Distance/deviation pairs of a CSV (header, blank and # lines skipped), SI. */
+  function previewPoints(text, xf, yf) {
+    const xs = [];
+    const ys = [];
+    const lines = text.split(/\r?\n/);
+    for (let i = 0; i < lines.length && xs.length < MAX_PREVIEW * 50; i++) {
+      const l = lines[i].trim();
+      if (!l || l[0] === "#") continue;
+      const c = l.split(/[,;\t ]+/).filter(Boolean);
+      const x = Number(c[0]);
+      const y = Number(c[1]);
+      if (c.length >= 2 && isFinite(x) && isFinite(y)) {
+        xs.push(x * xf);
+        ys.push(y * yf);
+      }
+    }
+    // thin a long profile for the preview only
+    const step = Math.max(1, Math.ceil(xs.length / MAX_PREVIEW));
+    const px = [];
+    const py = [];
+    for (let i = 0; i < xs.length; i += step) {
+      px.push(xs[i]);
+      py.push(ys[i]);
+    }
+    return { x: px, y: py, n: xs.length };
+  }
+
+  function factor(unit) {
+    try {
+      return RI.units.docToSi("1 " + unit, "length", "unit");
+    } catch (e) {
+      return NaN;
+    }
+  }
+
+  function panel() {
+    const p = new RI.Panel({
+      key: "profile_impact",
+      title: "Profile passage (4-DOF model)",
+      cite: "Section 4.1, Table 4-2",
+      intro: "Two columns: distance along the wheel tread or rail, and the deviation from the ideal profile (negative = a dip). A header line and # comments are skipped.",
+      doc: RI.presets.profile_wheel_spline,
+      runLabel: "Simulate",
+      cancellable: true,
+      wide: true,
+      file: "profile-passage",
+      exec: (doc, prog) => RI.calc.run("profile", doc, prog),
+      onCancel: () => RI.calc.cancel("profile"),
+      render: (pn) => {
+        const r = pn.result;
+        RI.clear(pn.out);
+        pn.out.appendChild(R.big(r, ["peak_wheel_rail", "impact_factor", "peak_tie_plate"]));
+        pn.out.appendChild(pn.chart.el);
+        pn.out.appendChild(R.values(r, ["min_wheel_rail", "zero_load_time", "pulse", "t_peak_wheel_rail", "static_wheel_load", "speed"]));
+        pn.out.appendChild(R.warnings(r) || h("span"));
+        pn.out.appendChild(R.readings(r) || h("span"));
+        pn.chart.set(r.series.forces ? RI.lineChart(() => pn.result.series.forces, { ykeys: ["wheel_rail", "tie_plate"], title: "Profile passage: forces", yLabel: "Force" }) : null);
+      },
+    });
+    p.chart = RI.charts.create({ label: "Force history of the profile passage", file: "profile-forces" });
+    p.preview = RI.charts.create({ label: "The measured profile", file: "profile" });
+    const g = p.group("Profile");
+    const csv = p.field(g, "textarea", E + "csv", { label: "Profile CSV (distance, deviation)", cite: "IMPWHL / IMPRAIL", rows: 9, note: "paste here, or upload a file" });
+    const file = h("input", { type: "file", id: RI.uid("file"), class: "visually-hidden", accept: ".csv,.txt,.dat,text/csv,text/plain" });
+    const fileLabel = h("label", { class: "btn", for: file.id }, "Upload CSV file");
+    const fileNote = h("span", { class: "hint" });
+    file.addEventListener("change", () => {
+      const f = file.files && file.files[0];
+      if (!f) return;
+      if (f.size > MAX_FILE) {
+        RI.banner.show("The file is " + (f.size / 1048576).toFixed(1) + " MB; profiles up to 32 MB are read.", "error");
+        return;
+      }
+      const rd = new FileReader();
+      rd.onload = () => {
+        csv.bind.set(String(rd.result));
+        RI.setPath(p.doc, E + "points", undefined);
+        csv.render();
+        fileNote.textContent = "read " + f.name;
+        p.changed();
+        drawPreview();
+      };
+      rd.onerror = () => RI.banner.show("Could not read " + f.name + ".", "error");
+      rd.readAsText(f);
+      file.value = "";
+    });
+    g.appendChild(h("div", { class: "field wide file-row" }, fileLabel, file, fileNote));
+    const lengthUnits = (list) => list.map((u) => [u, u]);
+    p.field(g, "select", E + "x_unit", { label: "Distance column unit", cite: "CSV column 1", options: lengthUnits(["in", "mm", "m", "cm", "ft"]), def: "m" });
+    p.field(g, "select", E + "y_unit", { label: "Deviation column unit", cite: "CSV column 2", options: lengthUnits(["in", "mm", "m", "mil", "um"]), def: "m" });
+    const src = p.field(g, "select", E + "source", {
+      label: "The profile is of the", cite: "IMPWHL / IMPRAIL",
+      options: [
+        ["wheel", "wheel tread (repeats each revolution)"],
+        ["rail", "rail (passed once)"],
+      ],
+      def: "wheel",
+    });
+    p.field(g, "select", E + "interpolation", {
+      label: "Between points", cite: "Section 4.1",
+      options: [
+        ["linear", "linear"],
+        ["spline", "cubic spline"],
+      ],
+      def: "linear",
+    });
+    // a rail profile has no circumference: keep the wheel's aside while "rail" is chosen
+    let circStash;
+    src.input.addEventListener("change", () => {
+      if (src.value() === "rail") {
+        circStash = RI.getPath(p.doc, E + "circumference");
+        RI.setPath(p.doc, E + "circumference", undefined);
+      } else if (circStash !== undefined && RI.getPath(p.doc, E + "circumference") === undefined) {
+        RI.setPath(p.doc, E + "circumference", circStash);
+        circStash = undefined;
+      }
+      circ.render();
+    });
+    const circ = p.field(g, "quantity", E + "circumference", { label: "Wheel circumference", q: "length", min: 0.1, max: 20, placeholder: "2π × RWHL", cite: "IMPWHL" });
+    const sg = p.group("Passage");
+    p.field(sg, "quantity", "inputs.speed", { label: "Speed", q: "speed", min: 0.01, max: 150, cite: "Section 4.1" });
+    const a = p.group("Advanced", { advanced: true });
+    p.field(a, "quantity", E + "offset", { label: "Profile offset", cite: "Section 4.1", q: "length", min: -1e4, max: 1e4, placeholder: "first distance", note: "distance at which the wheel starts" });
+    p.field(a, "quantity", "inputs.duration", { label: "Simulated time", q: "time", min: 1e-4, max: 60, placeholder: "one pass + 20 ms", cite: "Section 4.1" });
+    const vg = p.group("Vehicle and track");
+    const v = RI.vehicle.build(vg, () => [p.doc], () => p.changed(), ["table4_2_flat", "table4_2_flat_empty", "table4_2_joint"], "table4_2_flat");
+    v.fields.forEach((f) => p.adopt(f));
+
+    const previewNote = h("p", { class: "hint" });
+    const drawPreview = () => {
+      circ.el.hidden = src.value() !== "wheel";
+      const ex = (p.doc.inputs && p.doc.inputs.excitations && p.doc.inputs.excitations[0]) || {};
+      const text = typeof ex.csv === "string" ? ex.csv : "";
+      const xf = factor(ex.x_unit || "m");
+      const yf = factor(ex.y_unit || "m");
+      const pts = previewPoints(text, xf, yf);
+      previewNote.textContent = pts.n ? pts.n + " points read for the preview" + (pts.n > MAX_PREVIEW ? " (thinned for the plot)" : "") : "No points to plot yet.";
+      if (pts.n < 2) {
+        p.preview.set(null);
+        return;
+      }
+      const series = {
+        title: "Measured profile",
+        log_y: false,
+        x: { key: "distance", si_key: "distance_m", label: "Distance", quantity: "length" },
+        y: [{ key: "deviation", si_key: "deviation_m", label: "Deviation", quantity: "length" }],
+        distance_m: Float64Array.from(pts.x),
+        deviation_m: Float64Array.from(pts.y),
+      };
+      p.preview.set(RI.lineChart(() => series, { title: "Measured profile" }));
+    };
+    const drawLater = RI.debounce(drawPreview, 250);
+    p.o.onChange = drawLater;
+    p.o.onLoad = () => {
+      // a scenario given as numeric points is shown as CSV text (same numbers, same units)
+      const ex = p.doc.inputs && p.doc.inputs.excitations && p.doc.inputs.excitations[0];
+      if (ex && Array.isArray(ex.points) && ex.csv === undefined && ex.points.every((r) => Array.isArray(r) && typeof r[0] === "number" && typeof r[1] === "number")) {
+        ex.csv = ex.points.map((r) => r[0] + "," + r[1]).join("\n") + "\n";
+        delete ex.points;
+        csv.render();
+      }
+      v.refresh();
+      drawPreview();
+    };
+    const pv = h("div", { class: "preview" }, h("h4", null, "Profile as read"), previewNote, p.preview.el);
+    p.out.parentNode.insertBefore(pv, p.out);
+    p.drawPreview = drawPreview;
+    return p;
+  }
+
+  RI.sections = RI.sections || {};
+  RI.sections.profile = {
+    build() {
+      const p = panel();
+      RI.$("profile-panels").appendChild(p.el);
+      RI.state.register("profile", "profile_impact", p, isProfile);
+      p.drawPreview();
+      this.panels = [p];
+    },
+  };
+})((window.RI = window.RI || {}));
