@@ -358,6 +358,29 @@ pub fn preset_values(name: &str) -> Result<JsValue, JsValue> {
                 ),
             ]
         }
+        "table4_3_amcoach" | "table4_3_freight" => {
+            use crate::model::seven_dof::{Table43, TABLE43_ROWS};
+            let t = Table43::preset(name, "preset").map_err(|e| errors_to_js(&e))?;
+            let mut v: Vec<serde_json::Value> = TABLE43_ROWS
+                .iter()
+                .map(|r| {
+                    let mut o = row(r.key, r.label, r.quantity, t.field(r.key).unwrap_or(f64::NAN));
+                    o["min"] = r.range.min.into();
+                    o["max"] = r.range.max.into();
+                    o["model"] = "7dof".into();
+                    o
+                })
+                .collect();
+            let mut o = row(
+                "track_stiffness",
+                "Track stiffness (KRR, KTT, KB in series)",
+                Quantity::Stiffness,
+                t.track_stiffness(),
+            );
+            o["derived"] = true.into();
+            v.push(o);
+            v
+        }
         _ => {
             let t = Table42::preset(name, "preset").map_err(|e| errors_to_js(&e))?;
             let mut v: Vec<serde_json::Value> = TABLE42_ROWS

@@ -179,6 +179,25 @@ async function main() {
     return `P1 ${p1}, P2 ${p2} (native ${(ref.p1_n / KIP).toFixed(5)}, ${(ref.p2_n / KIP).toFixed(5)} kip)`;
   });
 
+  await check("(q) 7-DOF engine burn preset (Section 5.2): P1 on the page = railimpact run examples/engine_burn_120mph_7dof.json", async () => {
+    const ref = native("examples/engine_burn_120mph_7dof.json").results;
+    const prev = await doneMark(page, "joint_impact");
+    await page.selectOption("#joint-preset", "engine_burn_120mph");
+    await page.click("#joint-preset-load");
+    await panelDone(page, "joint_impact", prev);
+    const p1 = await big(page, "joint_impact", "p1");
+    const want = fmt4(ref.p1_n / KIP) + " kip";
+    assert(p1 === want, `P1 shown "${p1}", native ${want}`);
+    const model = await page.evaluate(() => document.querySelector("#panel-joint_impact") && document.querySelector("#panel-joint_impact").textContent.includes("7-DOF"));
+    assert(model, "the panel does not say 7-DOF");
+    // back to Joint No. 50 for the checks that follow
+    const prev2 = await doneMark(page, "joint_impact");
+    await page.selectOption("#joint-preset", "joint50_65mph");
+    await page.click("#joint-preset-load");
+    await panelDone(page, "joint_impact", prev2);
+    return `P1 ${p1} (native ${(ref.p1_n / KIP).toFixed(5)} kip, peak ${(ref.peak_wheel_rail_n / KIP).toFixed(2)} kip)`;
+  });
+
   await check("(h) screenshots 768x1024 and 1366x768, joint section", async () => {
     for (const [w, h] of [[768, 1024], [1366, 768]]) {
       await page.setViewportSize({ width: w, height: h });

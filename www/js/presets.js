@@ -4,6 +4,25 @@
 (function (RI) {
   "use strict";
   RI.presets = {
+ "engine_burn_120mph_7dof": {
+  "version": 1,
+  "kind": "impact",
+  "title": "Battered engine burn, Amcoach on Northeast Corridor concrete ties, 120 mph, 7-DOF (Section 5.2: 66 kip, impact factor 4.1)",
+  "units": "us",
+  "inputs": {
+   "model": "7dof",
+   "speed": "120 mph",
+   "vehicle_track": {
+    "preset": "table4_3_amcoach"
+   },
+   "excitations": [
+    {
+     "type": "joint",
+     "preset": "engine_burn"
+    }
+   ]
+  }
+ },
  "joint50_65mph": {
   "version": 1,
   "kind": "impact",

@@ -11,7 +11,13 @@
     table4_2_joint: "Rail joint column: loaded 100-ton hopper",
     table4_2_flat: "Flat wheel column: loaded 100-ton car",
     table4_2_flat_empty: "Empty 100-ton car (FST 8,000 lb, §4.3)",
+    table4_3_as_4dof: "Amcoach on concrete ties, mapped onto the 4-DOF model",
+    table4_3_amcoach: "7-DOF: Amcoach on concrete ties (Table 4-3)",
+    table4_3_freight: "7-DOF: 100-ton freight car on concrete ties (§4.4)",
   };
+
+  /** The model a preset belongs to: the Table 4-3 presets run the 7-DOF model. */
+  const modelOf = (preset) => (preset === "table4_3_amcoach" || preset === "table4_3_freight" ? "7dof" : "4dof");
 
   function values(name) {
     if (!cache[name]) {
@@ -40,7 +46,9 @@
         return presets.indexOf(v) >= 0 ? v : def;
       };
       const derived = h("dl", { class: "derived" });
+      let grids = {};
       const refresh = () => {
+        Object.keys(grids).forEach((fam) => (grids[fam].hidden = fam !== modelOf(current())));
         fields.forEach((f) => f.render());
         RI.clear(derived);
         const vals = values(current());
@@ -49,34 +57,69 @@
           .forEach((k) => derived.appendChild(h("div", { class: "value-row" }, h("dt", null, vals[k].label), h("dd", null, RI.units.fmt(vals[k].value, vals[k].quantity)))));
       };
       const cb = (f) => {
-        if (f === presetField) refresh();
+        if (f === presetField) {
+          // the preset picks the model; overrides of rows the other table lacks are dropped
+          const p = current();
+          const keep = values(p);
+          docs().forEach((d) => {
+            RI.setPath(d, "inputs.model", modelOf(p));
+            const vt = RI.getPath(d, "inputs.vehicle_track") || {};
+            Object.keys(vt).forEach((k) => {
+              if (k !== "preset" && !keep[k]) delete vt[k];
+            });
+          });
+          refresh();
+        }
         onChange(f);
       };
       const presetField = RI.fields.select(
-        { label: "Vehicle/track preset", cite: "Table 4-2", options: presets.map((p) => [p, PRESET_LABELS[p] || p]), def, note: "a starting point: override any row below" },
+        { label: "Vehicle/track preset", cite: "Tables 4-2, 4-3", options: presets.map((p) => [p, PRESET_LABELS[p] || p]), def, note: "a starting point: override any row below" },
         RI.bind(docs, "inputs.vehicle_track.preset"),
         cb
       );
       presetField.el.classList.add("wide");
       box.appendChild(presetField.el);
       fields.push(presetField);
-      const rows = values(def);
-      const adv = h("details", { class: "group advanced" }, h("summary", null, "Advanced: vehicle & track parameters (every Table 4-2 row)"));
-      const grid = h("div", { class: "field-grid" });
-      adv.appendChild(h("p", { class: "hint" }, "Empty rows use the preset's value, shown greyed. Rows WTRF, WSF, WAXLE and WHL are listed by the report but not used by the 4-DOF equations."));
-      adv.appendChild(grid);
-      Object.keys(rows)
-        .filter((k) => !rows[k].derived)
-        .forEach((k) => {
-          const r = rows[k];
-          const f = RI.fields.quantity(
-            { label: r.label, q: r.quantity, min: r.min, max: r.max, def: () => values(current())[k].value, cite: "Table 4-2 " + k.toUpperCase() },
-            RI.bind(docs, "inputs.vehicle_track." + k),
-            cb
-          );
-          grid.appendChild(f.el);
-          fields.push(f);
-        });
+      const adv = h("details", { class: "group advanced" }, h("summary", null, "Advanced: vehicle & track parameters (every row of the preset's table)"));
+      adv.appendChild(h("p", { class: "hint" }, "Empty rows use the preset's value, shown greyed. Rows WTRF, WSF, WAXLE and WHL are listed by Table 4-2 but not used by the 4-DOF equations."));
+      // one grid per model family; the current preset's family is shown
+      grids = {};
+      const families = {};
+      presets.forEach((p) => {
+        const fam = modelOf(p);
+        if (!families[fam]) families[fam] = p;
+      });
+      // rows both tables have are shown once, in a grid that stays visible
+      const famRows = {};
+      Object.keys(families).forEach((fam) => (famRows[fam] = values(families[fam])));
+      const fams = Object.keys(families);
+      const shared = (k) => fams.length > 1 && fams.every((fam) => famRows[fam][k] && !famRows[fam][k].derived);
+      const addField = (grid, k, r, table) => {
+        const f = RI.fields.quantity(
+          { label: r.label, q: r.quantity, min: r.min, max: r.max, def: () => (values(current())[k] || r).value, cite: table + k.toUpperCase() },
+          RI.bind(docs, "inputs.vehicle_track." + k),
+          cb
+        );
+        grid.appendChild(f.el);
+        fields.push(f);
+      };
+      const tableOf = (fam) => (fam === "7dof" ? "Table 4-3 " : "Table 4-2 ");
+      if (fams.length > 1) {
+        const common = h("div", { class: "field-grid" });
+        adv.appendChild(common);
+        Object.keys(famRows[fams[0]])
+          .filter(shared)
+          .forEach((k) => addField(common, k, famRows[fams[0]][k], "Tables 4-2, 4-3 "));
+      }
+      fams.forEach((fam) => {
+        const rows = famRows[fam];
+        const grid = h("div", { class: "field-grid" });
+        grids[fam] = grid;
+        adv.appendChild(grid);
+        Object.keys(rows)
+          .filter((k) => !rows[k].derived && !shared(k))
+          .forEach((k) => addField(grid, k, rows[k], tableOf(fam)));
+      });
       adv.appendChild(h("p", { class: "sub" }, "Derived rows of the preset (Table 4-2, asterisked; under the static load)"));
       adv.appendChild(derived);
       box.appendChild(adv);

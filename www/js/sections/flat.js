@@ -318,7 +318,7 @@
           sw.changed();
           lo.changed();
         },
-        ["table4_2_flat", "table4_2_flat_empty"],
+        ["table4_2_flat", "table4_2_flat_empty", "table4_3_as_4dof", "table4_3_amcoach", "table4_3_freight"],
         "table4_2_flat"
       );
       [imp, sw, lo].forEach((pn) => {

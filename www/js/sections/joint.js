@@ -92,7 +92,7 @@
     const jd = (k) => j[k].value;
     const p = new RI.Panel({
       key: "joint_impact",
-      title: "Time-domain joint passage (4-DOF model)",
+      title: "Time-domain joint passage (4-DOF, or 7-DOF with a Table 4-3 preset)",
       cite: "Section 4.2, Tables 4-1/4-2, Fig 4-6",
       intro: "The wheelset crosses Joint No. 50; P1 is the first (Hertz) peak within 3 ms of the gap, P2 the later, low-passed peak.",
       doc: RI.presets.joint50_65mph,
@@ -116,7 +116,7 @@
     const g = p.group("Passage");
     p.field(g, "quantity", "inputs.speed", { label: "Speed", q: "speed", min: SPEED[0], max: SPEED[1], cite: "Section 4.2" });
     p.field(g, "quantity", "inputs.p2_lowpass", { label: "P2 low-pass cut-off (0 = none)", q: "frequency", min: 0, max: 1e5, def: 200, defLabel: "default", cite: "Section 3.2" });
-    const jg = p.group("Advanced: joint geometry (Joint No. 50 preset)", { advanced: true, note: "Empty fields use Joint No. 50 (Table 4-2 joint column, Eqs 29-35)." });
+    const jg = p.group("Advanced: joint geometry (Joint No. 50 preset)", { advanced: true, note: "Empty fields use the excitation's preset: Joint No. 50 (Table 4-2 joint column, Eqs 29-35), or the engine burn (0.075 in over 60 in plus 0.015 in over 6.5 in, Section 5.2)." });
     const e = "inputs.excitations[0].";
     p.field(jg, "quantity", e + "delsm", { label: "Long-wave dip depth", q: "length", min: 0, max: 0.2, def: jd("delsm"), cite: "DELSM, Eq 29" });
     p.field(jg, "quantity", e + "delcsp", { label: "Joint batter depth", q: "length", min: 0, max: 0.05, def: jd("delcsp"), cite: "DELCSP, Eq 30" });
@@ -125,7 +125,7 @@
     p.field(jg, "quantity", e + "rj", { label: "Joint stiffness ratio", q: "dimensionless", min: 0.01, max: 1, def: jd("rj"), cite: "RJ, Eqs 34-35" });
     p.field(jg, "quantity", "inputs.duration", { label: "Simulated time", q: "time", min: 1e-4, max: 60, placeholder: "to 40 ms after the gap", cite: "Section 4.1" });
     const vg = p.group("Vehicle and track");
-    const v = RI.vehicle.build(vg, () => [p.doc], () => p.changed(), ["table4_2_joint", "table4_2_flat", "table4_2_flat_empty"], "table4_2_joint");
+    const v = RI.vehicle.build(vg, () => [p.doc], () => p.changed(), ["table4_2_joint", "table4_2_flat", "table4_2_flat_empty", "table4_3_as_4dof", "table4_3_amcoach", "table4_3_freight"], "table4_2_joint");
     v.fields.forEach((f) => p.adopt(f));
     p.o.onLoad = v.refresh;
     return p;
@@ -145,10 +145,11 @@
         "select",
         { id: "joint-preset", "aria-label": "Joint preset" },
         h("option", { value: "joint50_65mph" }, "Joint No. 50, loaded hopper car, 65 mph (Section 4.2, Fig 4-6)"),
-        h("option", { value: "joint50_40mph" }, "Joint No. 50, loaded hopper car, 40 mph")
+        h("option", { value: "joint50_40mph" }, "Joint No. 50, loaded hopper car, 40 mph"),
+        h("option", { value: "engine_burn_120mph" }, "Battered engine burn, Amcoach on concrete ties, 120 mph, 7-DOF (Section 5.2)")
       );
       const load = () => {
-        const imDoc = RI.clone(RI.presets.joint50_65mph);
+        const imDoc = RI.clone(sel.value === "engine_burn_120mph" ? RI.presets.engine_burn_120mph_7dof : RI.presets.joint50_65mph);
         const jeDoc = RI.clone(RI.presets.jenkins_nominal_joint);
         if (sel.value === "joint50_40mph") {
           imDoc.inputs.speed = "40 mph";
