@@ -364,7 +364,12 @@ pub fn preset_values(name: &str) -> Result<JsValue, JsValue> {
             let mut v: Vec<serde_json::Value> = TABLE43_ROWS
                 .iter()
                 .map(|r| {
-                    let mut o = row(r.key, r.label, r.quantity, t.field(r.key).unwrap_or(f64::NAN));
+                    let mut o = row(
+                        r.key,
+                        r.label,
+                        r.quantity,
+                        t.field(r.key).unwrap_or(f64::NAN),
+                    );
                     o["min"] = r.range.min.into();
                     o["max"] = r.range.max.into();
                     o["model"] = "7dof".into();

@@ -64,7 +64,9 @@ impl VehicleTable {
 pub fn vehicle_for_model(o: &mut Obj<'_>, default_4dof: &str) -> Result<VehicleTable> {
     match o.choice("model", &["4dof", "7dof"], "4dof")? {
         "7dof" => match o.obj_opt("vehicle_track")? {
-            None => Ok(VehicleTable::Seven(Box::new(crate::model::seven_dof::amcoach()))),
+            None => Ok(VehicleTable::Seven(Box::new(
+                crate::model::seven_dof::amcoach(),
+            ))),
             Some(mut vt) => {
                 let field = vt.path_of("preset");
                 let name = vt.str_opt("preset")?.unwrap_or("table4_3_amcoach");
