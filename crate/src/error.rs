@@ -63,8 +63,9 @@ impl Error {
             | Error::Unknown { field }
             | Error::Invalid { field, .. }
             | Error::NotConverged { field, .. } => field,
-            Error::StepBudget { .. } => "solver.max_steps",
-            Error::StepUnderflow { .. } | Error::Diverged { .. } => "solver",
+            // the scenario paths of the inputs that set or relieve the budget
+            Error::StepBudget { .. } => "inputs.solver.max_steps",
+            Error::StepUnderflow { .. } | Error::Diverged { .. } => "inputs.solver",
             Error::Cancelled => "",
         }
     }
@@ -160,18 +161,38 @@ impl fmt::Display for Error {
             } => {
                 let u = quantity.si_unit();
                 let (us, uu) = (quantity.us_unit(), quantity.us_factor());
+                // counts (whole dimensionless numbers) in full: 50000001, not 5.000e7
+                let num = |x: f64| {
+                    if *quantity == Quantity::Dimensionless && x.fract() == 0.0 && x.abs() < 1e16
+                    {
+                        format!("{x:.0}")
+                    } else {
+                        g(x)
+                    }
+                };
+                let with_unit = |x: f64| {
+                    if u.is_empty() {
+                        num(x)
+                    } else {
+                        format!("{} {u}", num(x))
+                    }
+                };
                 write!(
                     f,
-                    "{field}: {} {u} is out of range; allowed {} to {} {u}",
-                    g(*value),
-                    g(*min),
-                    g(*max)
+                    "{field}: {} is out of range; allowed {} to {}",
+                    with_unit(*value),
+                    num(*min),
+                    with_unit(*max)
                 )?;
                 if us != u {
                     write!(f, " ({} to {} {us})", g(*min / uu), g(*max / uu))?;
                 }
                 Ok(())
             }
+            Error::NotFinite { field, quantity } if quantity.si_unit().is_empty() => write!(
+                f,
+                "{field}: must be a finite number (dimensionless: a plain number such as 0.5, or a percentage such as \"50 %\")"
+            ),
             Error::NotFinite { field, quantity } => write!(
                 f,
                 "{field}: must be a finite number ({}; e.g. \"12 {}\" or a plain number in {})",
@@ -204,19 +225,19 @@ impl fmt::Display for Error {
             ),
             Error::StepBudget { steps, t_s, end_s } => write!(
                 f,
-                "solver.max_steps: step budget of {steps} steps used up at t = {} ms of {} ms; raise solver.max_steps, loosen solver.rtol or shorten the run",
+                "inputs.solver.max_steps: step budget of {steps} steps used up at t = {} ms of {} ms; raise solver.max_steps (10 to 50,000,000), loosen solver.rtol or shorten the run",
                 g(t_s * 1e3),
                 g(end_s * 1e3)
             ),
             Error::StepUnderflow { t_s, h_s } => write!(
                 f,
-                "solver: step size {} s at t = {} ms is too small to make progress; the parameters make the model too stiff for f64 (check stiffness and mass values)",
+                "inputs.solver: step size {} s at t = {} ms is too small to make progress; the parameters make the model too stiff for f64 (check stiffness and mass values)",
                 g(*h_s),
                 g(t_s * 1e3)
             ),
             Error::Diverged { t_s } => write!(
                 f,
-                "solver: the response became infinite at t = {} ms; the parameters give an unstable model",
+                "inputs.solver: the response became infinite at t = {} ms; the parameters give an unstable model",
                 g(t_s * 1e3)
             ),
             Error::Cancelled => write!(f, "cancelled"),
@@ -256,5 +277,45 @@ fn trim_zeros(s: String) -> String {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     } else {
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn range_messages_read_well_with_and_without_units() {
+        let e = Error::OutOfRange {
+            field: "inputs.speed".into(),
+            value: 200.0,
+            min: 0.01,
+            max: 150.0,
+            quantity: Quantity::Speed,
+        };
+        assert_eq!(
+            e.to_string(),
+            "inputs.speed: 200 m/s is out of range; allowed 0.01 to 150 m/s (0.02237 to 335.5 mph)"
+        );
+        let e = Error::OutOfRange {
+            field: "inputs.solver.max_steps".into(),
+            value: 50_000_001.0,
+            min: 10.0,
+            max: 50_000_000.0,
+            quantity: Quantity::Dimensionless,
+        };
+        assert_eq!(
+            e.to_string(),
+            "inputs.solver.max_steps: 50000001 is out of range; allowed 10 to 50000000"
+        );
+        let e = Error::NotFinite {
+            field: "inputs.rj".into(),
+            quantity: Quantity::Dimensionless,
+        };
+        let m = e.to_string();
+        assert!(
+            m.contains("finite") && !m.contains("  ") && !m.contains("in )"),
+            "{m}"
+        );
     }
 }

@@ -277,11 +277,17 @@ impl<'a> Obj<'a> {
     pub fn finish(self) -> Result<()> {
         for k in self.map.keys() {
             if !self.used.contains(k.as_str()) {
+                // an empty key is shown as "" so the field is never blank
+                let key: String = if k.is_empty() {
+                    "\"\"".into()
+                } else {
+                    k.chars().take(60).collect()
+                };
                 return Err(Error::Unknown {
                     field: if self.path.is_empty() {
-                        k.chars().take(60).collect()
+                        key
                     } else {
-                        format!("{}.{}", self.path, k.chars().take(60).collect::<String>())
+                        format!("{}.{key}", self.path)
                     },
                 });
             }
@@ -299,5 +305,20 @@ pub fn json_kind(v: &Value) -> &'static str {
         Value::String(_) => "a string",
         Value::Array(_) => "an array",
         Value::Object(_) => "an object",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unknown_empty_key_still_names_a_field() {
+        let v = serde_json::json!({"": 1});
+        let e = Obj::new(&v, "").unwrap().finish().unwrap_err();
+        assert_eq!(e.field(), "\"\"");
+        let e = Obj::new(&v, "inputs").unwrap().finish().unwrap_err();
+        assert_eq!(e.field(), "inputs.\"\"");
+        assert!(e.to_string().starts_with("inputs.\"\": unknown field"));
     }
 }

@@ -282,7 +282,7 @@ impl Output {
                 .map(|i| {
                     cells
                         .iter()
-                        .map(|r| r[i].chars().count())
+                        .map(|r| r.get(i).map_or(0, |c| c.chars().count()))
                         .chain([heads[i].chars().count()])
                         .max()
                         .unwrap_or(0)
@@ -380,25 +380,35 @@ impl Output {
     }
 }
 
-/// One series as CSV in display units.
+/// One series as CSV in display units. A y column shorter than x leaves its cells
+/// empty.
 pub fn series_csv(sr: &Series, sys: System) -> String {
     let mut s = String::new();
     let mut heads = vec![csv_field(&sr.x.heading(sys))];
     heads.extend(sr.y.iter().map(|(c, _)| csv_field(&c.heading(sys))));
     s.push_str(&heads.join(","));
     s.push('\n');
+    // one display factor per column: looking it up per value made a 2-million-sample
+    // history take a minute
+    let fx = sr.x.quantity.display_factor(sys);
+    let fy: Vec<f64> =
+        sr.y.iter()
+            .map(|(c, _)| c.quantity.display_factor(sys))
+            .collect();
     for (i, x) in sr.x_data.iter().enumerate() {
-        let mut row = vec![format!("{}", to_display(*x, sr.x.quantity, sys))];
-        for (c, d) in &sr.y {
-            row.push(format!("{}", to_display(d[i], c.quantity, sys)));
+        s.push_str(&(x / fx).to_string());
+        for ((_, d), f) in sr.y.iter().zip(&fy) {
+            s.push(',');
+            if let Some(v) = d.get(i) {
+                s.push_str(&(v / f).to_string());
+            }
         }
-        s.push_str(&row.join(","));
         s.push('\n');
     }
     s
 }
 
-/// One grid as long-form CSV (x, y, z) in display units.
+/// One grid as long-form CSV (x, y, z) in display units; a missing z is left empty.
 pub fn grid_csv(g: &Grid, sys: System) -> String {
     let mut s = format!(
         "{},{},{}\n",
@@ -406,15 +416,18 @@ pub fn grid_csv(g: &Grid, sys: System) -> String {
         csv_field(&g.y.heading(sys)),
         csv_field(&g.z.heading(sys))
     );
+    let (fx, fy, fz) = (
+        g.x.quantity.display_factor(sys),
+        g.y.quantity.display_factor(sys),
+        g.z.quantity.display_factor(sys),
+    );
     for (j, y) in g.y_data.iter().enumerate() {
         for (i, x) in g.x_data.iter().enumerate() {
-            let z = g.z_data[j * g.x_data.len() + i];
-            s.push_str(&format!(
-                "{},{},{}\n",
-                to_display(*x, g.x.quantity, sys),
-                to_display(*y, g.y.quantity, sys),
-                to_display(z, g.z.quantity, sys)
-            ));
+            s.push_str(&format!("{},{},", x / fx, y / fy));
+            if let Some(z) = g.z_data.get(j * g.x_data.len() + i) {
+                s.push_str(&(z / fz).to_string());
+            }
+            s.push('\n');
         }
     }
     s

@@ -373,7 +373,7 @@ pub fn run_system<const N: usize, S: ImpactSystem<N>>(
 ) -> Result<(Summary, Option<History>)> {
     if !(t_end_s > 0.0 && t_end_s.is_finite()) {
         return Err(Error::invalid(
-            "solver.duration",
+            "inputs.duration",
             "the run must last a positive, finite time",
         ));
     }

@@ -524,7 +524,10 @@ pub fn to_display(si: f64, quantity: Quantity, system: System) -> f64 {
 }
 
 fn example(q: Quantity) -> String {
-    format!("12 {}", q.us_unit())
+    match q.us_unit() {
+        "" => "0.5".into(),
+        u => format!("12 {u}"),
+    }
 }
 
 fn clip(s: &str) -> String {

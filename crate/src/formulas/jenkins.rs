@@ -177,15 +177,18 @@ fn iterate(
 pub struct SensitivityRow {
     /// The input varied (scenario field name).
     pub input: &'static str,
-    /// Relative change of P1 for +10 % / −10 % of the input.
-    pub p1_plus: f64,
-    pub p1_minus: f64,
-    /// Relative change of P2 for +10 % / −10 % of the input.
-    pub p2_plus: f64,
-    pub p2_minus: f64,
+    /// Relative change of P1 for +10 % / −10 % of the input; `None` where the varied
+    /// input leaves the equation's range (Eq 5 with super-critical track damping, or
+    /// an iteration that does not converge).
+    pub p1_plus: Option<f64>,
+    pub p1_minus: Option<f64>,
+    /// Relative change of P2 for +10 % / −10 % of the input (`None` as for P1).
+    pub p2_plus: Option<f64>,
+    pub p2_minus: Option<f64>,
 }
 
-/// The relative change of P1 and P2 for a ±10 % change of each input.
+/// The relative change of P1 and P2 for a ±10 % change of each input. Fails only if
+/// the inputs themselves fail; a variation outside an equation's range gives `None`.
 pub fn sensitivity(inp: &JointInputs) -> Result<Vec<SensitivityRow>> {
     let base = forces(inp)?;
     type Setter = fn(&mut JointInputs, f64);
@@ -206,15 +209,60 @@ pub fn sensitivity(inp: &JointInputs) -> Result<Vec<SensitivityRow>> {
         set(&mut up, 1.1);
         let mut dn = *inp;
         set(&mut dn, 0.9);
-        let fu = forces(&up)?;
-        let fd = forces(&dn)?;
+        let change = |f: Result<Peak>, base: &Peak| f.ok().map(|f| f.force_n / base.force_n - 1.0);
         rows.push(SensitivityRow {
             input: name,
-            p1_plus: fu.p1.force_n / base.p1.force_n - 1.0,
-            p1_minus: fd.p1.force_n / base.p1.force_n - 1.0,
-            p2_plus: fu.p2.force_n / base.p2.force_n - 1.0,
-            p2_minus: fd.p2.force_n / base.p2.force_n - 1.0,
+            p1_plus: change(p1(&up), &base.p1),
+            p1_minus: change(p1(&dn), &base.p1),
+            p2_plus: change(p2(&up), &base.p2),
+            p2_minus: change(p2(&dn), &base.p2),
         });
     }
     Ok(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn nominal(ct: f64) -> JointInputs {
+        JointInputs {
+            p0_n: 114_764.0,
+            speed_m_s: 29.0576,
+            total_angle_rad: 0.0105,
+            unsprung_mass_kg: 834.8,
+            rail_mass_kg: 57.6,
+            track_mass_kg: 347.5,
+            c1: 3.3e7,
+            c2: 228_000.0,
+            track_damping_n_s_m: ct,
+            contact: ContactStiffness::Tangent,
+        }
+    }
+
+    #[test]
+    fn sensitivity_marks_a_variation_beyond_eq5_instead_of_failing() {
+        // find the critical damping, then sit 5 % below it: +10 % crosses it
+        let inp = nominal(0.0);
+        let k0 = inp.c2 * inp.p0_n.sqrt();
+        let critical =
+            4.0 * (k0 * (inp.unsprung_mass_kg + inp.track_mass_kg)).sqrt() / std::f64::consts::PI;
+        let inp = nominal(0.95 * critical);
+        assert!(forces(&inp).is_ok());
+        let rows = sensitivity(&inp).unwrap();
+        let ct = rows.iter().find(|r| r.input == "track_damping").unwrap();
+        assert_eq!(ct.p2_plus, None);
+        assert!(ct.p2_minus.is_some_and(f64::is_finite));
+        assert_eq!(ct.p1_plus, Some(0.0));
+        // P1 ignores the damping: all its changes are numbers; every number is finite
+        for r in &rows {
+            assert!(r.p1_plus.is_some() && r.p1_minus.is_some(), "{}", r.input);
+            for x in [r.p1_plus, r.p1_minus, r.p2_plus, r.p2_minus]
+                .into_iter()
+                .flatten()
+            {
+                assert!(x.is_finite(), "{}", r.input);
+            }
+        }
+    }
 }

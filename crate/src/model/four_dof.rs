@@ -136,12 +136,15 @@ impl FourDof {
         ];
         if all.iter().any(|v| !v.is_finite()) {
             return Err(Error::invalid(
-                "vehicle_track",
+                "inputs.vehicle_track",
                 "the parameters give a non-finite model constant",
             ));
         }
         if self.v_eps <= 0.0 {
-            return Err(Error::invalid("solver.snub_v_eps", "must be positive"));
+            return Err(Error::invalid(
+                "inputs.solver.snub_v_eps",
+                "must be positive",
+            ));
         }
         Ok(())
     }

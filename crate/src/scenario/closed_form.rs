@@ -242,7 +242,17 @@ pub(super) fn jenkins(mut o: Obj<'_>, sys: System) -> Result<Output> {
     );
     if want_sens {
         let rows = jenkins::sensitivity(&inp).map_err(|e| e.within("inputs"))?;
-        let pct = |x: f64| Cell::Num(100.0 * x);
+        let pct = |x: Option<f64>| match x {
+            Some(x) => Cell::Num(100.0 * x),
+            None => Cell::Text("n/a".into()),
+        };
+        if rows.iter().any(|r| {
+            [r.p1_plus, r.p1_minus, r.p2_plus, r.p2_minus]
+                .iter()
+                .any(Option::is_none)
+        }) {
+            out.warnings.push("sensitivity: a ±10 % variation leaves an equation's range (n/a in the table): Eq 5 needs sub-critical track damping".into());
+        }
         out.tables.push(Table {
             key: "sensitivity".into(),
             title:

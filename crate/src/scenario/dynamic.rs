@@ -391,6 +391,15 @@ pub fn parse_impact(o: &mut Obj<'_>) -> Result<ImpactScenario> {
             sweep::FLAT_POST_S
         })
     .max(5e-3);
+    if !o.has("duration") && default_dur > 60.0 {
+        return Err(Error::invalid(
+            "inputs.speed",
+            format!(
+                "at this speed the run would last {} s (to the end of the excitations); at most 60 s: raise the speed or give inputs.duration",
+                crate::error::g(default_dur)
+            ),
+        ));
+    }
     let duration = o.q_or("duration", Q::Time, Range::new(1e-4, 60.0), default_dur)?;
     let model = table.build(exc.has_joint(), solver.v_eps)?;
     Ok(ImpactScenario {
@@ -472,15 +481,34 @@ pub(super) fn impact(mut o: Obj<'_>, sys: System) -> Result<Output> {
     let mut sc = parse_impact(&mut o)?;
     o.finish()?;
     sc.run.keep_history = keep;
+    // a history is for looking at: thin it to at most MAX_HISTORY samples
+    let mut thinned = None;
+    if keep && sc.duration_s / sc.run.record_dt > MAX_HISTORY as f64 {
+        sc.run.record_dt = sc.duration_s / MAX_HISTORY as f64;
+        thinned = Some(sc.run.record_dt);
+    }
     let (s, hist) = sc.model.run(&sc.exc, sc.duration_s, sc.gap_s, &sc.run)?;
     let mut out = Output::new("impact", sys);
     add_model_readings(&mut out);
+    if let Some(dt) = thinned {
+        out.warnings.push(format!(
+            "the history is sampled every {} µs to keep it under {MAX_HISTORY} samples; peaks are read on the solver's dense output and are not affected",
+            crate::error::g(dt * 1e6)
+        ));
+    }
     out.scalar("speed", "Speed", Q::Speed, sc.exc.speed_m_s);
     summary_scalars(&mut out, &s, sc.model.fst());
     if let Model::Seven(_) = sc.model {
         out.reading(SEVEN_DOF_READING);
     }
-    if let Some(j) = s.joint {
+    let joint = s.joint.filter(|j| {
+        let ok = j.p1_n.is_finite() && j.p2_n.is_finite() && j.p1_tieplate_n.is_finite();
+        if !ok {
+            out.warnings.push("the run ends before the P1/P2 windows (3 ms and 30 ms after the gap) are complete: P1/P2 are not reported; lengthen inputs.duration".into());
+        }
+        ok
+    });
+    if let Some(j) = joint {
         let gap = sc.gap_s.unwrap_or(0.0);
         out.scalar(
             "p1",
@@ -776,6 +804,12 @@ pub(super) fn modes(mut o: Obj<'_>, sys: System) -> Result<Output> {
     Ok(out)
 }
 
+/// Most samples in a returned history.
+pub const MAX_HISTORY: usize = 200_000;
+
+/// Most single runs a search may start (lift-off scans and bisections).
+pub const MAX_RUNS: u64 = 20_000;
+
 /// Common flat-sweep inputs.
 struct FlatCommon {
     rwhl: f64,
@@ -957,6 +991,13 @@ pub(super) fn liftoff(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Re
     let n_scan = o.count_or("scan_count", 2, 2000, 60)? as usize;
     let tol = o.q_or("tolerance", Q::Speed, Range::new(1e-4, 10.0), 0.05 * MPH)?;
     o.finish()?;
+    let runs = lengths.len() as u64 * (n_scan as u64 + 40);
+    if runs > MAX_RUNS {
+        return Err(Error::invalid(
+            "inputs.scan_count",
+            format!("{} lengths × {} scan speeds need about {runs} runs; at most {MAX_RUNS} per search (use fewer lengths or a coarser scan)", lengths.len(), n_scan),
+        ));
+    }
     if v_hi <= v_lo {
         return Err(Error::invalid("inputs.speed_max", "must exceed speed_min"));
     }

@@ -86,8 +86,21 @@ pub struct Envelope<'a> {
 
 static EMPTY: Value = Value::Null;
 
+/// The field named by errors about the document as a whole (size, JSON syntax, not an
+/// object), so every error but [`Error::Cancelled`] names a field the page can mark.
+pub const DOCUMENT_FIELD: &str = "scenario";
+
 /// Parses the envelope of a scenario document.
 pub fn envelope(doc: &Value) -> Result<Envelope<'_>> {
+    if !doc.is_object() {
+        return Err(Error::invalid(
+            DOCUMENT_FIELD,
+            format!(
+                "a scenario is a JSON object {{\"version\": 1, \"kind\": ...}}, found {}",
+                crate::input::json_kind(doc)
+            ),
+        ));
+    }
     let mut top = Obj::new(doc, "")?;
     let version = top.count_or("version", 0, u64::MAX, 0)?;
     if version != VERSION {
@@ -138,7 +151,7 @@ pub fn envelope(doc: &Value) -> Result<Envelope<'_>> {
 pub fn parse_text(text: &str) -> Result<Value> {
     if text.len() > MAX_BYTES {
         return Err(Error::invalid(
-            "",
+            DOCUMENT_FIELD,
             format!(
                 "scenario is {} bytes; the limit is {} bytes",
                 text.len(),
@@ -148,7 +161,7 @@ pub fn parse_text(text: &str) -> Result<Value> {
     }
     serde_json::from_str(text).map_err(|e| {
         Error::invalid(
-            "",
+            DOCUMENT_FIELD,
             format!(
                 "not valid JSON: {e} (line {}, column {})",
                 e.line(),
@@ -203,4 +216,168 @@ pub fn run_with_progress(doc: &Value, progress: Progress<'_>) -> Result<Output> 
 /// Runs scenario JSON text.
 pub fn run_text(text: &str) -> Result<Output> {
     run(&parse_text(text)?)
+}
+
+/// The field named by every [`decode_fragment`] error.
+pub const FRAGMENT_FIELD: &str = "fragment";
+
+/// Largest scenario document a share link may carry, bytes (decoded).
+pub const MAX_FRAGMENT_BYTES: usize = 1024 * 1024;
+
+/// Decodes a share link's URL fragment, `#s=` + base64url (RFC 4648 §5, no padding)
+/// of the scenario JSON, into a document. The leading `#` and `s=` are optional. The
+/// decoded document may hold at most [`MAX_FRAGMENT_BYTES`]; the length is checked
+/// before anything is decoded. Every error names the field `"fragment"`.
+pub fn decode_fragment(fragment: &str) -> Result<Value> {
+    let bad = |msg: String| Error::invalid(FRAGMENT_FIELD, msg);
+    let text = fragment.strip_prefix('#').unwrap_or(fragment);
+    let text = text.strip_prefix("s=").unwrap_or(text);
+    // trailing '=' padding is tolerated: some encoders add it
+    let text = text.trim_end_matches('=');
+    let max_chars = MAX_FRAGMENT_BYTES.div_ceil(3) * 4;
+    if text.len() > max_chars {
+        return Err(bad(format!(
+            "the link carries {} characters; at most {max_chars} (a {MAX_FRAGMENT_BYTES}-byte scenario) are accepted",
+            text.len()
+        )));
+    }
+    if text.is_empty() {
+        return Err(bad("the link carries no scenario after '#s='".into()));
+    }
+    let bytes = base64url_decode(text).map_err(bad)?;
+    let json = std::str::from_utf8(&bytes).map_err(|e| {
+        bad(format!(
+            "the decoded scenario is not UTF-8 text (byte {})",
+            e.valid_up_to()
+        ))
+    })?;
+    serde_json::from_str(json).map_err(|e| {
+        bad(format!(
+            "the decoded scenario is not valid JSON: {e} (line {}, column {})",
+            e.line(),
+            e.column()
+        ))
+    })
+}
+
+/// Base64url without padding to bytes; canonical only (unused trailing bits zero).
+fn base64url_decode(text: &str) -> std::result::Result<Vec<u8>, String> {
+    let sextet = |c: u8| -> Option<u32> {
+        Some(match c {
+            b'A'..=b'Z' => c - b'A',
+            b'a'..=b'z' => c - b'a' + 26,
+            b'0'..=b'9' => c - b'0' + 52,
+            b'-' => 62,
+            b'_' => 63,
+            _ => return None,
+        } as u32)
+    };
+    let b = text.as_bytes();
+    if let Some(i) = b.iter().position(|&c| sextet(c).is_none()) {
+        // the first bad byte starts a character: all before it are ASCII
+        let shown: String = text[i..].chars().take(1).collect();
+        return Err(format!(
+            "character {} ('{}') is not base64url (A-Z, a-z, 0-9, '-', '_')",
+            i + 1,
+            shown.escape_default()
+        ));
+    }
+    if b.len() % 4 == 1 {
+        return Err(format!(
+            "{} characters cannot be base64url (the link is cut short?)",
+            b.len()
+        ));
+    }
+    let mut out = Vec::with_capacity(b.len() / 4 * 3 + 2);
+    for chunk in b.chunks(4) {
+        let mut acc = 0u32;
+        for (j, &c) in chunk.iter().enumerate() {
+            acc |= sextet(c).unwrap_or(0) << (18 - 6 * j);
+        }
+        let n = chunk.len() - 1; // bytes this chunk carries
+        if acc & (0x00ff_ffff >> (8 * n)) != 0 {
+            return Err("the link's last character has stray bits (not canonical base64url; the link is damaged?)".into());
+        }
+        out.extend_from_slice(&acc.to_be_bytes()[1..=n]);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn encode(bytes: &[u8]) -> String {
+        const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
+        let mut s = String::new();
+        for chunk in bytes.chunks(3) {
+            let mut acc = 0u32;
+            for (j, &c) in chunk.iter().enumerate() {
+                acc |= (c as u32) << (16 - 8 * j);
+            }
+            for j in 0..=chunk.len() {
+                s.push(A[(acc >> (18 - 6 * j) & 63) as usize] as char);
+            }
+        }
+        s
+    }
+
+    #[test]
+    fn fragment_round_trips_rfc4648_vectors() {
+        // RFC 4648 §10 test vectors, without padding
+        for (plain, enc) in [
+            ("", ""),
+            ("f", "Zg"),
+            ("fo", "Zm8"),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg"),
+            ("fooba", "Zm9vYmE"),
+            ("foobar", "Zm9vYmFy"),
+        ] {
+            assert_eq!(encode(plain.as_bytes()), enc);
+            assert_eq!(base64url_decode(enc).unwrap(), plain.as_bytes());
+        }
+        // the URL-safe characters: 0xfb 0xff → "-_8"
+        assert_eq!(base64url_decode("-_8").unwrap(), [0xfb, 0xff]);
+        let doc = r#"{"version": 1, "kind": "jenkins", "inputs": {"speed": "65 mph"}}"#;
+        let link = format!("#s={}", encode(doc.as_bytes()));
+        let v = decode_fragment(&link).unwrap();
+        assert_eq!(v, parse_text(doc).unwrap());
+        assert_eq!(decode_fragment(&link[3..]).unwrap(), v);
+        assert_eq!(decode_fragment(&format!("{link}==")).unwrap(), v);
+        assert!(run(&v).is_ok());
+    }
+
+    #[test]
+    fn bad_fragments_name_the_fragment_field() {
+        let long = "A".repeat(MAX_FRAGMENT_BYTES.div_ceil(3) * 4 + 4);
+        let not_json = format!("#s={}", encode(b"{not json"));
+        let not_utf8 = format!("#s={}", encode(&[0x7b, 0xff, 0xfe]));
+        for (frag, needle) in [
+            ("#s=", "no scenario"),
+            ("", "no scenario"),
+            ("#s=eyJ2Z", "cut short"),
+            ("#s=ey J9", "character 3"),
+            ("#s=eyJ9+", "not base64url"),
+            ("#s=Zh", "stray bits"),
+            ("#s=Zm9=v", "not base64url"),
+            ("#s=é", "not base64url"),
+            (not_json.as_str(), "not valid JSON"),
+            (not_utf8.as_str(), "not UTF-8"),
+            (long.as_str(), "at most"),
+        ] {
+            let e = decode_fragment(frag).unwrap_err();
+            assert_eq!(e.field(), FRAGMENT_FIELD, "{frag}");
+            assert!(e.to_string().contains(needle), "{frag}: {e}");
+        }
+    }
+
+    #[test]
+    fn whole_document_errors_name_the_scenario_field() {
+        for text in ["{not json", "[1, 2]", "42", "null", "\"jenkins\""] {
+            let e = run_text(text).unwrap_err();
+            assert_eq!(e.field(), DOCUMENT_FIELD, "{text}: {e}");
+            assert!(!e.to_string().is_empty());
+        }
+    }
 }
