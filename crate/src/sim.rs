@@ -371,6 +371,22 @@ pub fn run_system<const N: usize, S: ImpactSystem<N>>(
     gap_s: Option<f64>,
     rs: &RunSettings,
 ) -> Result<(Summary, Option<History>)> {
+    run_system_with_progress(sys, exc, t_end_s, gap_s, rs, &mut |_| true)
+}
+
+/// Steps between progress reports of a single run.
+pub const PROGRESS_EVERY: usize = 20_000;
+
+/// As [`run_system`], reporting the fraction of simulated time every
+/// [`PROGRESS_EVERY`] steps; `progress` returning `false` cancels the run.
+pub fn run_system_with_progress<const N: usize, S: ImpactSystem<N>>(
+    sys: &S,
+    exc: &Excitation,
+    t_end_s: f64,
+    gap_s: Option<f64>,
+    rs: &RunSettings,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<(Summary, Option<History>)> {
     if !(t_end_s > 0.0 && t_end_s.is_finite()) {
         return Err(Error::invalid(
             "inputs.duration",
@@ -410,6 +426,8 @@ pub fn run_system<const N: usize, S: ImpactSystem<N>>(
     let mut y_end = y0;
     let dt = rs.record_dt.max(1e-7);
     let max_rec = 2_000_000usize;
+    let mut steps = 0usize;
+    let mut cancelled = false;
     let mut observer = |s: &Step<N>| {
         // one pass of samples inside the step feeds every peak and the contact state
         const K: usize = 3;
@@ -467,6 +485,11 @@ pub fn run_system<const N: usize, S: ImpactSystem<N>>(
             next_rec += dt;
         }
         y_end = s.y1;
+        steps += 1;
+        if steps % PROGRESS_EVERY == 0 && !progress(s.t1 / t_end_s) {
+            cancelled = true;
+            return Control::Stop;
+        }
         Control::Continue
     };
     let bps = exc.breakpoints(t_end_s, 4_000_000);
@@ -476,6 +499,9 @@ pub fn run_system<const N: usize, S: ImpactSystem<N>>(
         }
         Method::Rk4 => rk4::integrate(sys, 0.0, y0, t_end_s, &bps, &rs.solver, &mut observer)?,
     };
+    if cancelled {
+        return Err(Error::Cancelled);
+    }
     if let Some(t0) = airborne_since {
         zero_load.push((t0, stats.t_end));
     }

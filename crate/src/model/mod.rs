@@ -38,6 +38,35 @@ impl Model {
         }
     }
 
+    /// One run reporting progress (fraction of simulated time); `false` cancels.
+    pub fn run_with_progress(
+        &self,
+        exc: &excitation::Excitation,
+        t_end_s: f64,
+        gap_s: Option<f64>,
+        rs: &RunSettings,
+        progress: &mut dyn FnMut(f64) -> bool,
+    ) -> Result<(Summary, Option<History>)> {
+        match self {
+            Model::Four(m) => sim::run_system_with_progress(
+                &four_dof::Impact { model: m, exc },
+                exc,
+                t_end_s,
+                gap_s,
+                rs,
+                progress,
+            ),
+            Model::Seven(m) => sim::run_system_with_progress(
+                &seven_dof::Impact7 { model: m, exc },
+                exc,
+                t_end_s,
+                gap_s,
+                rs,
+                progress,
+            ),
+        }
+    }
+
     /// Static wheel load, N.
     pub fn fst(&self) -> f64 {
         match self {

@@ -476,7 +476,7 @@ fn summary_scalars(out: &mut Output, s: &Summary, fst: f64) {
     out.scalar("static_wheel_load", "Static wheel load", Q::Force, fst);
 }
 
-pub(super) fn impact(mut o: Obj<'_>, sys: System) -> Result<Output> {
+pub(super) fn impact(mut o: Obj<'_>, sys: System, progress: Progress<'_>) -> Result<Output> {
     let keep = o.bool_or("history", true)?;
     let mut sc = parse_impact(&mut o)?;
     o.finish()?;
@@ -487,7 +487,9 @@ pub(super) fn impact(mut o: Obj<'_>, sys: System) -> Result<Output> {
         sc.run.record_dt = sc.duration_s / MAX_HISTORY as f64;
         thinned = Some(sc.run.record_dt);
     }
-    let (s, hist) = sc.model.run(&sc.exc, sc.duration_s, sc.gap_s, &sc.run)?;
+    let (s, hist) =
+        sc.model
+            .run_with_progress(&sc.exc, sc.duration_s, sc.gap_s, &sc.run, progress)?;
     let mut out = Output::new("impact", sys);
     add_model_readings(&mut out);
     if let Some(dt) = thinned {

@@ -198,7 +198,7 @@ pub fn run_with_progress(doc: &Value, progress: Progress<'_>) -> Result<Output> 
         "wave_speeds" => closed_form::wave_speeds(obj, env.system),
         "exceedance" => traffic::exceedance(obj, env.system),
         "exceedance_table" => traffic::exceedance_table(obj, env.system),
-        "impact" => dynamic::impact(obj, env.system),
+        "impact" => dynamic::impact(obj, env.system, progress),
         "modes" => dynamic::modes(obj, env.system),
         "flat_sweep" => dynamic::flat_sweep(obj, env.system, progress),
         "liftoff" => dynamic::liftoff(obj, env.system, progress),
