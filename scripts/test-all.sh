@@ -32,7 +32,7 @@ export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-300}"
 export RAILIMPACT_SKIP_INSTALL=1 # build-web.sh: the deps section has installed all
 export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
 # Packages whose wasm-bindgen tests run in Chromium (the reference tests first).
-WASM_TEST_PACKAGES=(railimpact-reference-tests railimpact)
+WASM_TEST_PACKAGES=(railimpact-reference-tests)
 
 passed=0 failed=0 skipped=0
 report=()

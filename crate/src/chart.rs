@@ -373,7 +373,8 @@ pub fn draw_heatmap<DB: DrawingBackend>(
     })
 }
 
-#[cfg(test)]
+// the SVG backend is a native dependency only
+#[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
 
