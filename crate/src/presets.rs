@@ -211,13 +211,16 @@ pub const TABLE42_PRESETS: [&str; 4] = [
     "table4_3_as_4dof",
 ];
 
-fn lb(x: f64) -> f64 {
+/// lb → N.
+pub(crate) fn lb(x: f64) -> f64 {
     x * LBF
 }
-fn lb_in(x: f64) -> f64 {
+/// lb/in → N/m.
+pub(crate) fn lb_in(x: f64) -> f64 {
     x * LB_PER_IN
 }
-fn lb_s_in(x: f64) -> f64 {
+/// lb·s/in → N·s/m.
+pub(crate) fn lb_s_in(x: f64) -> f64 {
     x * LB_S_PER_IN
 }
 fn inch(x: f64) -> f64 {

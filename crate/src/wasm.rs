@@ -259,7 +259,7 @@ pub fn validation_rows() -> JsValue {
 /// * `nominal_joint`: the Jenkins inputs the preset fills in (`jenkins` kind).
 #[wasm_bindgen(js_name = presetValues)]
 pub fn preset_values(name: &str) -> Result<JsValue, JsValue> {
-    use crate::presets::{self, ParamTable, Table42, TABLE42_ROWS};
+    use crate::presets::{self, Table42};
     let row = |key: &str, label: &str, q: Quantity, v: f64| serde_json::json!({ "key": key, "label": label, "quantity": q, "value": v });
     let rows: Vec<serde_json::Value> = match name {
         "joint50" => {
@@ -359,23 +359,10 @@ pub fn preset_values(name: &str) -> Result<JsValue, JsValue> {
             ]
         }
         "table4_3_amcoach" | "table4_3_freight" => {
-            use crate::model::seven_dof::{Table43, TABLE43_ROWS};
+            use crate::model::seven_dof::Table43;
             let t = Table43::preset(name, "preset").map_err(|e| errors_to_js(&e))?;
-            let mut v: Vec<serde_json::Value> = TABLE43_ROWS
-                .iter()
-                .map(|r| {
-                    let mut o = row(
-                        r.key,
-                        r.label,
-                        r.quantity,
-                        t.field(r.key).unwrap_or(f64::NAN),
-                    );
-                    o["min"] = r.range.min.into();
-                    o["max"] = r.range.max.into();
-                    o["model"] = "7dof".into();
-                    o
-                })
-                .collect();
+            let mut v = table_rows(&t);
+            v.iter_mut().for_each(|o| o["model"] = "7dof".into());
             let mut o = row(
                 "track_stiffness",
                 "Track stiffness (KRR, KTT, KB in series)",
@@ -388,20 +375,7 @@ pub fn preset_values(name: &str) -> Result<JsValue, JsValue> {
         }
         _ => {
             let t = Table42::preset(name, "preset").map_err(|e| errors_to_js(&e))?;
-            let mut v: Vec<serde_json::Value> = TABLE42_ROWS
-                .iter()
-                .map(|r| {
-                    let mut o = row(
-                        r.key,
-                        r.label,
-                        r.quantity,
-                        t.field(r.key).unwrap_or(f64::NAN),
-                    );
-                    o["min"] = r.range.min.into();
-                    o["max"] = r.range.max.into();
-                    o
-                })
-                .collect();
+            let mut v = table_rows(&t);
             let d = t.derived();
             for (key, label, q, val) in [
                 ("delzr", "DELZR rail deflection*", Quantity::Length, d.delzr),
@@ -432,6 +406,23 @@ pub fn preset_values(name: &str) -> Result<JsValue, JsValue> {
         }
     };
     Ok(to_js(&rows))
+}
+
+/// Every row of a parameter table with its value and allowed range.
+fn table_rows<T: crate::presets::ParamTable>(t: &T) -> Vec<serde_json::Value> {
+    T::ROWS
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "key": r.key,
+                "label": r.label,
+                "quantity": r.quantity,
+                "value": t.field(r.key).unwrap_or(f64::NAN),
+                "min": r.range.min,
+                "max": r.range.max,
+            })
+        })
+        .collect()
 }
 
 /// The list of scenario kinds with descriptions.

@@ -11,10 +11,10 @@ use crate::error::{Error, Result};
 use crate::formulas::{hertz, tie_modes};
 use crate::input::Range;
 use crate::model::excitation::{Excitation, Point};
-use crate::presets::G_IN_S2;
+use crate::presets::{lb, lb_in, lb_s_in, G_IN_S2};
 use crate::sim::{ImpactSystem, Sample};
 use crate::solver::Ode;
-use crate::units::{INCH, LBF, LB_PER_IN, LB_S2_PER_IN, LB_S_PER_IN};
+use crate::units::{INCH, LBF, LB_PER_IN, LB_S2_PER_IN};
 
 /// Positions (7 bodies + 4 tie modes).
 pub const NQ: usize = 11;
@@ -163,16 +163,6 @@ impl Table43 {
     }
 }
 
-fn lb(x: f64) -> f64 {
-    x * LBF
-}
-fn lbin(x: f64) -> f64 {
-    x * LB_PER_IN
-}
-fn lbsin(x: f64) -> f64 {
-    x * LB_S_PER_IN
-}
-
 /// Table 4-3: Amcoach passenger car on Northeast Corridor concrete-tie track, as
 /// printed, with the illegible cells reconstructed (docs/MODEL.md): ZETA2-4 = ZETA1;
 /// OMEGA4 from the average bending rigidity of modes 1-3 (the text's 1033 Hz);
@@ -195,23 +185,23 @@ pub fn amcoach() -> Table43 {
         ma: 0.3731e1 * LB_S2_PER_IN,
         pjsf: 0.4245e4 * LBF * INCH,
         rja: 0.5254e4 * LBF * INCH,
-        kz1: lbin(0.5000e6),
-        kz2: lbin(0.3700e4),
-        kbrg: lbin(0.1613e6),
+        kz1: lb_in(0.5000e6),
+        kz2: lb_in(0.3700e4),
+        kbrg: lb_in(0.1613e6),
         kthe: 0.5000e7 * LBF * INCH,
         keh,
-        krr: lbin(0.7853e7),
-        ktt: lbin(0.2040e7),
-        kb: lbin(0.1087e7),
-        cz1: lbsin(0.1500e3),
-        cz2: lbsin(0.2400e3),
-        cbrg: lbsin(0.1250e3),
+        krr: lb_in(0.7853e7),
+        ktt: lb_in(0.2040e7),
+        kb: lb_in(0.1087e7),
+        cz1: lb_s_in(0.1500e3),
+        cz2: lb_s_in(0.2400e3),
+        cbrg: lb_s_in(0.1250e3),
         cthe: 0.1000e6 * LBF * INCH,
-        chm: lbsin(0.2510e3),
-        cre: lbsin(0.5050e3),
+        chm: lb_s_in(0.2510e3),
+        cre: lb_s_in(0.5050e3),
         cre_extension_ratio: 1.0,
-        ctt: lbsin(0.6830e3),
-        cb: lbsin(0.1393e4),
+        ctt: lb_s_in(0.6830e3),
+        cb: lb_s_in(0.1393e4),
         la: 102.0 * INCH,
         lba: 46.0 * INCH,
         gauge: 59.5 * INCH,
@@ -251,9 +241,9 @@ pub fn freight_on_concrete() -> Table43 {
     t.whl = lb(0.7700e3);
     t.ma = 0.5055e1 * LB_S2_PER_IN;
     t.pjsf = (1500.0 / G_IN_S2) * 80.0 * 80.0 / 12.0 * LBF * INCH;
-    t.kz1 = lbin(4.0e7);
+    t.kz1 = lb_in(4.0e7);
     t.cz1 = 0.0;
-    t.kz2 = lbin(2.0 * 25_000.0);
+    t.kz2 = lb_in(2.0 * 25_000.0);
     t.cz2 = 0.0;
     t.fsnub2 = lb(2_310.0);
     t.la = 70.0 * INCH;
