@@ -40,6 +40,20 @@ fn main() -> ExitCode {
     }
 }
 
+/// Writes to standard output; a closed pipe (`railimpact run … | head`) is not an
+/// error (the exit code still reports the calculation), unlike a panicking `print!`.
+fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            return;
+        }
+        eprintln!("railimpact: cannot write the output: {e}");
+        std::process::exit(1);
+    }
+}
+
 fn usage_error(msg: &str) -> ExitCode {
     eprintln!("railimpact: {msg}\n\n{USAGE}");
     ExitCode::from(2)
@@ -104,9 +118,9 @@ fn cmd_run(args: &[String]) -> ExitCode {
     match scenario::run_with_progress(&doc, &mut progress) {
         Ok(out) => {
             match format.as_str() {
-                "table" => print!("{}", out.to_text()),
-                "csv" => print!("{}", out.to_csv()),
-                _ => println!("{}", out.to_json()),
+                "table" => emit(&out.to_text()),
+                "csv" => emit(&out.to_csv()),
+                _ => emit(&format!("{}\n", out.to_json())),
             }
             ExitCode::SUCCESS
         }
@@ -126,21 +140,23 @@ fn cmd_validate(args: &[String]) -> ExitCode {
         _ => return usage_error("validate takes only --json"),
     };
     let rows = validate::rows();
+    let mut buf = String::new();
     if json {
         match serde_json::to_string_pretty(&rows) {
-            Ok(s) => println!("{s}"),
+            Ok(s) => emit(&format!("{s}\n")),
             Err(e) => {
                 eprintln!("railimpact: {e}");
                 return ExitCode::from(1);
             }
         }
     } else {
-        println!(
+        buf.push_str(&format!(
             "{:<40} {:>12} {:>12} {:>8} {:>7} {:>6}  reading",
             "id", "report", "computed", "unit", "ratio", "pass"
-        );
+        ));
+        buf.push('\n');
         for r in &rows {
-            println!(
+            buf.push_str(&format!(
                 "{:<40} {:>12} {:>12} {:>8} {:>7.3} {:>6}  {}",
                 r.id,
                 fmt(r.report_value),
@@ -155,15 +171,18 @@ fn cmd_validate(args: &[String]) -> ExitCode {
                     "NO"
                 },
                 r.reading
-            );
+            ));
+            buf.push('\n');
         }
         let pass = rows.iter().filter(|r| r.pass).count();
         let miss = rows.iter().filter(|r| !r.pass && r.expected_miss).count();
-        println!(
+        buf.push_str(&format!(
             "\n{pass} of {} rows pass; {miss} known miss(es) (*) that no consistent reading reproduces",
             rows.len()
-        );
+        ));
+        buf.push('\n');
     }
+    emit(&buf);
     if validate::all_pass(&rows) {
         ExitCode::SUCCESS
     } else {
