@@ -330,16 +330,6 @@ impl Ode<N> for Impact<'_> {
         out[0] = f.fwz_raw;
         out[1] = f.ftr_raw;
     }
-
-    #[inline]
-    fn event(&self, k: usize, t: f64, y: &[f64; N]) -> f64 {
-        let f = self.model.forces(y, &self.exc.at(t));
-        if k == 0 {
-            f.fwz_raw
-        } else {
-            f.ftr_raw
-        }
-    }
 }
 
 #[cfg(test)]

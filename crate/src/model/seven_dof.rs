@@ -75,10 +75,7 @@ pub struct Table43 {
     pub phild4: f64,
 }
 
-const W: Range = Range::new(1e-3, 1e9);
-const K: Range = Range::new(1e-3, 1e13);
-const C: Range = Range::new(0.0, 1e10);
-const L: Range = Range::new(1e-3, 100.0);
+use crate::presets::{LEN as L, NONNEG_C as C, POS_K as K, W};
 const OM: Range = Range::new(1.0, 1e6);
 const ZE: Range = Range::new(0.0, 2.0);
 const PH: Range = Range::new(0.0, 5.0);
@@ -625,15 +622,6 @@ impl Ode<N> for Impact7<'_> {
         let f = self.model.forces(y, &self.exc.at(t));
         out[0] = f.fwz_raw;
         out[1] = f.d;
-    }
-
-    fn event(&self, k: usize, t: f64, y: &[f64; N]) -> f64 {
-        let f = self.model.forces(y, &self.exc.at(t));
-        if k == 0 {
-            f.fwz_raw
-        } else {
-            f.d
-        }
     }
 }
 

@@ -203,6 +203,7 @@ pub fn integrate<const N: usize, S: Ode<N>>(
     let mut g_prev = vec![0.0; nev];
     sys.events(t, &y, &mut g_prev);
     let mut g1 = vec![0.0; nev];
+    let mut scratch = vec![0.0; nev];
     let mut h = (set.h_max).min((t_end - t0).abs()).max(1e-12) * 0.01;
     let bps = super::segment_ends(breakpoints, t0, t_end);
     let mut k1 = sys.rhs(t, &y);
@@ -256,7 +257,7 @@ pub fn integrate<const N: usize, S: Ode<N>>(
                 sys.events(step.t1, &step.y1, &mut g1);
                 for (k, gp) in g_prev.iter().enumerate() {
                     if sign_change(*gp, g1[k]) {
-                        let te = locate(sys, k, &step, *gp);
+                        let te = locate(sys, k, &step, *gp, g1[k], &mut scratch);
                         if best.is_none_or(|(tb, _)| te < tb) {
                             best = Some((te, k));
                         }
@@ -327,10 +328,18 @@ fn sign_change(a: f64, b: f64) -> bool {
     (a > 0.0 && b <= 0.0) || (a < 0.0 && b >= 0.0)
 }
 
-/// Illinois regula falsi on the dense output for event `k`.
-fn locate<const N: usize, S: Ode<N>>(sys: &S, k: usize, step: &Step<N>, g0: f64) -> f64 {
+/// Illinois regula falsi on the dense output for event `k`, whose value at the step
+/// end is `g1`; `buf` is scratch space for the event functions.
+fn locate<const N: usize, S: Ode<N>>(
+    sys: &S,
+    k: usize,
+    step: &Step<N>,
+    g0: f64,
+    g1: f64,
+    buf: &mut [f64],
+) -> f64 {
     let (mut a, mut b) = (step.t0, step.t1);
-    let (mut ga, mut gb) = (g0, sys.event(k, step.t1, &step.y1));
+    let (mut ga, mut gb) = (g0, g1);
     let mut side = 0;
     for _ in 0..60 {
         if (b - a).abs() <= 1e-15 * b.abs().max(1e-9) {
@@ -346,7 +355,8 @@ fn locate<const N: usize, S: Ode<N>>(sys: &S, k: usize, step: &Step<N>, g0: f64)
         } else {
             0.5 * (a + b)
         };
-        let gc = sys.event(k, c, &step.dense(c));
+        sys.events(c, &step.dense(c), buf);
+        let gc = buf[k];
         if sign_change(ga, gc) {
             b = c;
             gb = gc;
@@ -421,8 +431,8 @@ mod tests {
         fn event_count(&self) -> usize {
             1
         }
-        fn event(&self, _k: usize, _t: f64, y: &[f64; 2]) -> f64 {
-            y[0]
+        fn events(&self, _t: f64, y: &[f64; 2], out: &mut [f64]) {
+            out[0] = y[0];
         }
     }
 

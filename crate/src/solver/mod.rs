@@ -28,17 +28,9 @@ pub trait Ode<const N: usize> {
         0
     }
 
-    /// Event function `k` at (t, y); an event is a sign change.
-    fn event(&self, _k: usize, _t: f64, _y: &[f64; N]) -> f64 {
-        0.0
-    }
-
-    /// All event functions at once into `out` (override when they share work).
-    fn events(&self, t: f64, y: &[f64; N], out: &mut [f64]) {
-        for (k, o) in out.iter_mut().enumerate() {
-            *o = self.event(k, t, y);
-        }
-    }
+    /// The event functions at (t, y) into `out` (`event_count` of them); an event is
+    /// a sign change of one of them.
+    fn events(&self, _t: f64, _y: &[f64; N], _out: &mut [f64]) {}
 }
 
 /// What an observer asks the integrator to do after a step.
