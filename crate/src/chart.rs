@@ -53,6 +53,27 @@ pub struct Transform {
 }
 
 impl Transform {
+    /// From a plotting area's pixel ranges and its data ranges.
+    fn new(
+        px: std::ops::Range<i32>,
+        py: std::ops::Range<i32>,
+        x: (f64, f64),
+        y: (f64, f64),
+        log_y: bool,
+    ) -> Self {
+        Transform {
+            px0: px.start as f64,
+            px1: px.end as f64,
+            py0: py.start as f64,
+            py1: py.end as f64,
+            x0: x.0,
+            x1: x.1,
+            y0: y.0,
+            y1: y.1,
+            log_y,
+        }
+    }
+
     /// Data coordinates at pixel (px, py), or `None` outside the plotting area.
     pub fn to_data(&self, px: f64, py: f64) -> Option<(f64, f64)> {
         if px < self.px0 || px > self.px1 || py < self.py0 || py > self.py1 {
@@ -200,17 +221,7 @@ pub fn draw_lines<DB: DrawingBackend>(
             .map_err(err)?;
     }
     let (px, py) = chart.plotting_area().get_pixel_range();
-    Ok(Transform {
-        px0: px.start as f64,
-        px1: px.end as f64,
-        py0: py.start as f64,
-        py1: py.end as f64,
-        x0,
-        x1,
-        y0,
-        y1,
-        log_y: s.log_y,
-    })
+    Ok(Transform::new(px, py, (x0, x1), (y0, y1), s.log_y))
 }
 
 /// A perceptually ordered blue-yellow-red ramp for t in [0, 1].
@@ -360,17 +371,7 @@ pub fn draw_heatmap<DB: DrawingBackend>(
     }))
     .map_err(err)?;
     let (px, py) = chart.plotting_area().get_pixel_range();
-    Ok(Transform {
-        px0: px.start as f64,
-        px1: px.end as f64,
-        py0: py.start as f64,
-        py1: py.end as f64,
-        x0,
-        x1,
-        y0,
-        y1,
-        log_y: false,
-    })
+    Ok(Transform::new(px, py, (x0, x1), (y0, y1), false))
 }
 
 // the SVG backend is a native dependency only

@@ -86,10 +86,12 @@ pub struct Row {
     pub range: Range,
 }
 
-const W: Range = Range::new(1e-3, 1e9);
-const POS_K: Range = Range::new(1e-3, 1e13);
-const NONNEG_C: Range = Range::new(0.0, 1e10);
-const LEN: Range = Range::new(1e-3, 100.0);
+// Allowed ranges shared by the parameter tables (SI): weights, stiffnesses, dampings,
+// vehicle lengths.
+pub(crate) const W: Range = Range::new(1e-3, 1e9);
+pub(crate) const POS_K: Range = Range::new(1e-3, 1e13);
+pub(crate) const NONNEG_C: Range = Range::new(0.0, 1e10);
+pub(crate) const LEN: Range = Range::new(1e-3, 100.0);
 
 /// A parameter table whose rows can be overridden one by one from a scenario.
 pub trait ParamTable {

@@ -26,16 +26,7 @@ impl Model {
         gap_s: Option<f64>,
         rs: &RunSettings,
     ) -> Result<(Summary, Option<History>)> {
-        match self {
-            Model::Four(m) => sim::run(m, exc, t_end_s, gap_s, rs),
-            Model::Seven(m) => sim::run_system(
-                &seven_dof::Impact7 { model: m, exc },
-                exc,
-                t_end_s,
-                gap_s,
-                rs,
-            ),
-        }
+        self.run_with_progress(exc, t_end_s, gap_s, rs, &mut |_| true)
     }
 
     /// One run reporting progress (fraction of simulated time); `false` cancels.

@@ -63,19 +63,8 @@ impl VehicleTable {
 /// is the Table 4-3 Amcoach.
 pub fn vehicle_for_model(o: &mut Obj<'_>, default_4dof: &str) -> Result<VehicleTable> {
     match o.choice("model", &["4dof", "7dof"], "4dof")? {
-        "7dof" => match o.obj_opt("vehicle_track")? {
-            None => Ok(VehicleTable::Seven(Box::new(
-                crate::model::seven_dof::amcoach(),
-            ))),
-            Some(mut vt) => {
-                let field = vt.path_of("preset");
-                let name = vt.str_opt("preset")?.unwrap_or("table4_3_amcoach");
-                let mut t = Table43::preset(name, &field)?;
-                t.apply_overrides(&mut vt)?;
-                vt.finish()?;
-                Ok(VehicleTable::Seven(Box::new(t)))
-            }
-        },
+        "7dof" => read_table(o, "table4_3_amcoach", Table43::preset)
+            .map(|t| VehicleTable::Seven(Box::new(t))),
         _ => vehicle_track(o, default_4dof).map(VehicleTable::Four),
     }
 }
@@ -83,12 +72,22 @@ pub fn vehicle_for_model(o: &mut Obj<'_>, default_4dof: &str) -> Result<VehicleT
 /// The vehicle/track parameters of a time-domain scenario: a Table 4-2 preset plus
 /// overrides of any row.
 pub fn vehicle_track(o: &mut Obj<'_>, default_preset: &str) -> Result<Table42> {
+    read_table(o, default_preset, Table42::preset)
+}
+
+/// `vehicle_track`: a preset of a parameter table (`preset(name, field)`) plus
+/// overrides of any of its rows.
+fn read_table<T: ParamTable>(
+    o: &mut Obj<'_>,
+    default_preset: &str,
+    preset: fn(&str, &str) -> Result<T>,
+) -> Result<T> {
     match o.obj_opt("vehicle_track")? {
-        None => Table42::preset(default_preset, "inputs.vehicle_track.preset"),
+        None => preset(default_preset, "inputs.vehicle_track.preset"),
         Some(mut vt) => {
             let field = vt.path_of("preset");
             let name = vt.str_opt("preset")?.unwrap_or(default_preset);
-            let mut t = Table42::preset(name, &field)?;
+            let mut t = preset(name, &field)?;
             t.apply_overrides(&mut vt)?;
             vt.finish()?;
             Ok(t)
