@@ -54,6 +54,14 @@ pub fn force(k_h: f64, dz_m: f64) -> f64 {
     }
 }
 
+/// Potential energy of the contact spring of [`force`] (Table 4-1 row 7) at approach
+/// `dz_m` (m), J: ∫₀^δ F dδ = (2K_H/3)^1.5 δ^2.5 / 2.5 = 0.4·F(δ)·δ (no power function:
+/// the energy account is evaluated after every step of a sweep's early stop).
+#[inline]
+pub fn energy(k_h: f64, dz_m: f64) -> f64 {
+    0.4 * force(k_h, dz_m) * dz_m.max(0.0)
+}
+
 /// Converts a Hertz coefficient from the report's units (lb/in per lb^(1/3)) to SI.
 pub fn c1_from_us(c1_lb_in: f64) -> f64 {
     c1_lb_in * LB_PER_IN / LBF.cbrt()

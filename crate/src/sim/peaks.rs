@@ -1,12 +1,12 @@
 //! Peak extraction on the integrator's dense output: a running maximum refined by
-//! golden-section search inside the best step (so a sharp peak between steps is not
+//! a Brent search inside the best step (so a sharp peak between steps is not
 //! missed), window maxima of a recorded series, the impact pulse width, and the
 //! zero-phase low-pass applied before P2.
 
 use crate::solver::dopri5::Step;
 
 /// The maximum of a function of the state over a time window, tracked step by step on
-/// the dense output and refined by golden-section search inside the best step. A maximum
+/// the dense output and refined by a search ([`search_max`]) inside the best step. A maximum
 /// whose best sample is a step's end is refined on both sides of it: in that step's last
 /// part at once, and in the next step's first part when none of the next step's samples
 /// is higher (a peak just after a step boundary, e.g. where a flat ends, was otherwise
@@ -21,6 +21,36 @@ pub(crate) struct PeakTracker {
     pub t_best: f64,
     /// Whether `best` is the last step's end sample (its maximum may lie after it).
     at_step_end: bool,
+    /// The last step's end sample (NaN before the first step).
+    last_end: f64,
+}
+
+/// Samples of a step (with the last step's end) that agree to this fraction of the
+/// largest are a flat function, not a peak to refine: the static load before an impact
+/// differs from sample to sample by round-off alone, and without this test each ulp of
+/// "rise" started a search (two in three of a flat sweep's searches). A peak between
+/// samples that agree so closely would be a bump narrower than a third of a step that
+/// the step's error control did not see.
+const FLAT_RTOL: f64 = 1e-12;
+
+/// Whether `vals` (with `before`, ignored if NaN) agree to [`FLAT_RTOL`] of their largest.
+#[inline]
+fn is_flat(vals: &[f64], before: f64) -> bool {
+    let mut lo = if before.is_nan() {
+        f64::INFINITY
+    } else {
+        before
+    };
+    let mut hi = if before.is_nan() {
+        f64::NEG_INFINITY
+    } else {
+        before
+    };
+    for &v in vals {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    hi - lo <= FLAT_RTOL * hi.abs().max(lo.abs())
 }
 
 impl PeakTracker {
@@ -32,10 +62,11 @@ impl PeakTracker {
             best: f64::NEG_INFINITY,
             t_best: f64::NAN,
             at_step_end: false,
+            last_end: f64::NAN,
         }
     }
 
-    /// Keeps the maximum of a golden-section search of `f` over [x0, x1] inside `step`
+    /// Keeps the maximum of a search of `f` over [x0, x1] inside `step`
     /// if it beats the best.
     #[inline]
     fn refine<const N: usize>(
@@ -45,7 +76,7 @@ impl PeakTracker {
         x0: f64,
         x1: f64,
     ) {
-        let (best, t) = golden(step, f, x0, x1);
+        let (best, t) = search_max(step, f, x0, x1);
         if best > self.best {
             self.best = best;
             self.t_best = t;
@@ -67,6 +98,16 @@ impl PeakTracker {
             if vals[j] > vals[imax] {
                 imax = j;
             }
+        }
+        let before = std::mem::replace(&mut self.last_end, vals[K - 1]);
+        if is_flat(vals, before) {
+            // nothing to refine: at most the best sample, and the next step starts afresh
+            self.at_step_end = false;
+            if vals[imax] > self.best {
+                self.best = vals[imax];
+                self.t_best = at(imax + 1);
+            }
+            return;
         }
         if vals[imax] <= self.best {
             if self.at_step_end {
@@ -145,10 +186,10 @@ impl PeakTracker {
         // between the samples either side of the best; at either end of the part (a step
         // boundary or the window's edge) between the end and the sample next to it, so a
         // peak just either side of a step boundary is found from the step that holds it
-        if refine && best >= self.best {
+        if refine && best >= self.best && !is_flat(&vals, f64::NAN) {
             let x0 = a + (b - a) * imax.saturating_sub(1) as f64 / K as f64;
             let x1 = a + (b - a) * (imax + 1).min(K) as f64 / K as f64;
-            let (fm, tm) = golden(step, f, x0, x1);
+            let (fm, tm) = search_max(step, f, x0, x1);
             if fm > best {
                 best = fm;
                 t_best = tm;
@@ -161,38 +202,120 @@ impl PeakTracker {
     }
 }
 
-/// Golden-section search for the maximum of `f` on the dense output in [x0, x1].
-fn golden<const N: usize>(
+/// Most evaluations of [`search_max`]: the 2 + 16 of a plain golden-section search, whose
+/// bracket it never leaves with fewer.
+const SEARCH_EVALS: usize = 18;
+
+/// Relative change of the best value below which two successive parabolic steps end the
+/// search: the peak is then known far beyond the solver's tolerance (rtol ≥ 1e-10).
+const SEARCH_FTOL: f64 = 1e-12;
+
+/// The maximum of `f` on the dense output in [x0, x1]: Brent's method (golden-section
+/// steps safeguarding successive parabolic interpolation; R. P. Brent, *Algorithms for
+/// Minimization without Derivatives*, 1973, ch. 5), stopped when two parabolic steps in a
+/// row change the best value by less than [`SEARCH_FTOL`] of it. Near a smooth peak the
+/// parabola converges superlinearly: a handful of evaluations where plain golden
+/// section took 18; a kink or a maximum at an end falls back to golden steps, never more
+/// than [`SEARCH_EVALS`]. (A stop on the bracket's width alone took 13-24 evaluations:
+/// near the maximum the force is flat to round-off, and the bracket shrinks slowly.)
+fn search_max<const N: usize>(
     step: &Step<N>,
     f: &impl Fn(f64, &[f64; N]) -> f64,
-    mut x0: f64,
-    mut x1: f64,
+    x0: f64,
+    x1: f64,
 ) -> (f64, f64) {
-    let g = 0.618_033_988_749_894_8;
-    let mut c = x1 - g * (x1 - x0);
-    let mut d = x0 + g * (x1 - x0);
-    let mut fc = f(c, &step.dense(c));
-    let mut fd = f(d, &step.dense(d));
-    for _ in 0..16 {
-        if fc > fd {
-            x1 = d;
-            d = c;
-            fd = fc;
-            c = x1 - g * (x1 - x0);
-            fc = f(c, &step.dense(c));
+    let g = |t: f64| -f(t, &step.dense(t));
+    let (fx, x) = brent_min(g, x0, x1);
+    (-fx, x)
+}
+
+/// Brent's minimiser of `g` on [a, b] (see [`search_max`]): the smallest value found, and
+/// where.
+fn brent_min(g: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
+    const CGOLD: f64 = 0.381_966_011_250_105_1;
+    if b < a {
+        std::mem::swap(&mut a, &mut b);
+    }
+    let span = b - a;
+    let xtol = 1e-12 * span.max(1e-300);
+    let mut x = a + CGOLD * span;
+    let (mut w, mut v) = (x, x);
+    let mut fx = g(x);
+    let (mut fw, mut fv) = (fx, fx);
+    let mut evals = 1;
+    // d: the last step; e: the step before it (the parabola's safeguard)
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    let mut small = 0;
+    while evals < SEARCH_EVALS {
+        let m = 0.5 * (a + b);
+        if (x - m).abs() <= 2.0 * xtol - 0.5 * (b - a) {
+            break;
+        }
+        let mut parabolic = false;
+        if e.abs() > xtol {
+            let r = (x - w) * (fx - fv);
+            let q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            let mut q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            if p.abs() < (0.5 * q * e).abs() && p > q * (a - x) && p < q * (b - x) {
+                e = d;
+                d = p / q;
+                let u = x + d;
+                if u - a < 2.0 * xtol || b - u < 2.0 * xtol {
+                    d = if x < m { xtol } else { -xtol };
+                }
+                parabolic = true;
+            }
+        }
+        if !parabolic {
+            e = if x < m { b - x } else { a - x };
+            d = CGOLD * e;
+        }
+        let u = if d.abs() >= xtol {
+            x + d
         } else {
-            x0 = c;
-            c = d;
-            fc = fd;
-            d = x0 + g * (x1 - x0);
-            fd = f(d, &step.dense(d));
+            x + xtol.copysign(d)
+        };
+        let fu = g(u);
+        evals += 1;
+        let change = (fu - fx).abs();
+        if fu <= fx {
+            if u < x {
+                b = x;
+            } else {
+                a = x;
+            }
+            (v, fv) = (w, fw);
+            (w, fw) = (x, fx);
+            (x, fx) = (u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv) = (w, fw);
+                (w, fw) = (u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+        small = if parabolic && change <= SEARCH_FTOL * fx.abs() {
+            small + 1
+        } else {
+            0
+        };
+        if small >= 2 {
+            break;
         }
     }
-    if fc > fd {
-        (fc, c)
-    } else {
-        (fd, d)
-    }
+    (fx, x)
 }
 
 // The pure window helpers live below the runner (models use them too).
@@ -214,10 +337,56 @@ mod tests {
         Step::linear(a, b, [a], [b])
     }
 
-    /// Golden section's resolution here: 16 steps shrink a bracket of up to 2/3 of a step
-    /// to 3.1e-4 of it, so a peak of curvature 2 is found to (3.1e-4)² in value.
+    /// The search's resolution here: at worst that of 16 golden-section steps, which
+    /// shrink a bracket of up to 2/3 of a step to 3.1e-4 of it, so a peak of curvature 2
+    /// is found to (3.1e-4)² in value.
     const T_TOL: f64 = 3.1e-4;
     const F_TOL: f64 = 1e-7;
+
+    /// (minimum found, where, evaluations) of `brent_min` on [a, b].
+    fn minimise(g: impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64, usize) {
+        let n = std::cell::Cell::new(0);
+        let (fx, x) = brent_min(
+            |t| {
+                n.set(n.get() + 1);
+                g(t)
+            },
+            a,
+            b,
+        );
+        (fx, x, n.get())
+    }
+
+    #[test]
+    fn a_smooth_peak_takes_a_few_evaluations_to_round_off() {
+        // a force-like peak: smooth, asymmetric, not a parabola
+        for c in [0.13, 0.5, 0.77] {
+            let g = |t: f64| -(1e5 * (-(t - c) * (t - c) * 40.0).exp() * (1.0 + 0.3 * (t - c)));
+            let (fx, x, n) = minimise(g, 0.0, 1.0);
+            // the maximum of the function, by a dense scan refined around its best
+            let best = (0..=100_000)
+                .map(|i| g(i as f64 / 100_000.0))
+                .fold(f64::INFINITY, f64::min);
+            assert!(fx <= best + 1e-9 * best.abs(), "{fx} vs {best} at {x}");
+            assert!(n <= 12, "{n} evaluations");
+            eprintln!("c {c}: {n} evaluations, {fx} vs {best}");
+        }
+    }
+
+    #[test]
+    fn a_kink_or_an_end_falls_back_to_golden_steps_within_the_budget() {
+        // a tent (kink at the peak) and a ramp (peak at the bracket's end)
+        let (fx, x, n) = minimise(|t: f64| (t - 0.3).abs(), 0.0, 1.0);
+        assert!(fx < 1e-3 && (x - 0.3).abs() < 1e-3, "{fx} at {x}");
+        assert!(n <= SEARCH_EVALS, "{n}");
+        let (fx, x, n) = minimise(|t: f64| -t, 0.0, 1.0);
+        assert!(fx < -0.999 && x > 0.999, "{fx} at {x}");
+        assert!(n <= SEARCH_EVALS, "{n}");
+        // a constant: any point, no more evaluations than the budget
+        let (fx, _, n) = minimise(|_| 2.0, 0.0, 1.0);
+        assert_eq!(fx, 2.0);
+        assert!(n <= SEARCH_EVALS, "{n}");
+    }
 
     /// The tracker over steps [0, 1], [1, 2] with K = 3 samples each of `f`.
     fn track(f: impl Fn(f64) -> f64) -> PeakTracker {

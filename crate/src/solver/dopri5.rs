@@ -354,7 +354,7 @@ impl<'a, const N: usize, S: Ode<N>> Run<'a, N, S> {
             if ctrl == Control::Stop {
                 return Ok(Control::Stop);
             }
-            let fac = (0.9 * err.max(1e-10).powf(-0.2)).clamp(0.2, 5.0);
+            let fac = growth(err);
             self.h = if last || landed.is_some() {
                 self.h.max(hh)
             } else {
@@ -456,6 +456,19 @@ impl<'a, const N: usize, S: Ode<N>> Run<'a, N, S> {
         } else {
             self.st.k[0] = self.st.k[6];
         }
+    }
+}
+
+/// The step's growth factor after an accepted attempt of error norm `err`:
+/// 0.9·err^(−1/5) within [0.2, 5]. An error below (0.9/5)⁵ gives the upper bound without
+/// the power function.
+#[inline]
+fn growth(err: f64) -> f64 {
+    const FULL: f64 = 0.18 * 0.18 * 0.18 * 0.18 * 0.18;
+    if err <= FULL {
+        5.0
+    } else {
+        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
     }
 }
 

@@ -5,7 +5,7 @@
 //! supports (see `Moving::supports`).
 
 use crate::formulas::hertz;
-use crate::model::beam::system::{dot, hertz_energy, Assembled};
+use crate::model::beam::system::{dot, Assembled};
 use crate::model::excitation::{Excitation, Point};
 
 /// The model under one excitation with the wheel starting at `x0` (m).
@@ -261,7 +261,7 @@ impl Moving<'_> {
         let s = veh.rc * (za - self.za0) - veh.rho * zc;
         e + 0.5 * veh.ma * va * va
             + 0.5 * (veh.rho * veh.mc / 4.0) * vc * vc
-            + hertz_energy(veh.kh, delta)
+            + hertz::energy(veh.kh, delta)
             + 0.5 * veh.kz * s * s
             + veh.fst * za
     }

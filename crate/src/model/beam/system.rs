@@ -347,15 +347,6 @@ impl Assembled {
     }
 }
 
-/// Hertz potential energy at approach `d` (m): ∫F dδ = (2K_H/3)^1.5 δ^2.5 / 2.5, J.
-pub fn hertz_energy(kh: f64, d: f64) -> f64 {
-    if d > 0.0 {
-        (2.0 * kh / 3.0).powf(1.5) * d.powf(2.5) / 2.5
-    } else {
-        0.0
-    }
-}
-
 /// Static contact approach under the static load, m (Table 4-1 row 10).
 pub fn static_approach(v: &Vehicle) -> f64 {
     hertz::static_approach(v.fst, v.kh)

@@ -272,11 +272,7 @@ impl FourDof {
             + 0.5 * self.mt * vt * vt;
         let s = self.rc * za - self.rho * zc;
         let dzw = zr - za + e.ez + self.dzh;
-        let uh = if dzw > 0.0 {
-            (2.0 * self.kh / 3.0).powf(1.5) * dzw.powf(2.5) / 2.5
-        } else {
-            0.0
-        };
+        let uh = hertz::energy(self.kh, dzw);
         let dztr = zt - zr + self.dzr;
         let kj = self.kr * e.kfac;
         let ur = if dztr > 0.0 {

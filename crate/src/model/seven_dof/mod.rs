@@ -325,11 +325,7 @@ impl SevenDof {
         let zj1 = zs + self.arm * th;
         let zj2 = zs - self.arm * th;
         let dzw = zr - za + e.ez + self.dzh;
-        let uh = if dzw > 0.0 {
-            (2.0 * self.kh / 3.0).powf(1.5) * dzw.powf(2.5) / 2.5
-        } else {
-            0.0
-        };
+        let uh = hertz::energy(self.kh, dzw);
         let db = self.fst / self.ktt + q[6] - f.w;
         let dg = self.fst / self.kb - q[6];
         let modal: f64 = (0..4)
