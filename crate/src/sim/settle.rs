@@ -1,7 +1,7 @@
 //! The early stop of a sweep cell: once the excitation is over the model is autonomous
 //! and dissipative, so its excess energy over the static state can only fall; when that
 //! energy can no longer lift the wheel/rail or the rail/tie force back to 98 % of the
-//! peaks seen, nor unload the wheel (if it has not lost contact yet), the rest of the
+//! peaks' rise over the static force, nor unload the wheel (if it has not lost contact yet), the rest of the
 //! post-window cannot change a grid cell (peak forces and the zero-load flag) and the
 //! run stops. Used by `sweep::flat_grid` only; every single run integrates to its end.
 //!
@@ -19,9 +19,22 @@ use crate::error::Result;
 use crate::model::excitation::Excitation;
 use crate::model::settle::Settle;
 
-/// Share of the peak that the bounds must stay below: a margin for the solver's error
-/// against the exact energy decay (the cells are compared with full runs by `bench`).
+/// Share of the peak's rise over the static force that the bounds must stay below: a
+/// margin for the solver's error against the exact energy decay (the cells are compared
+/// with full runs by `bench`). Of the rise, not of the peak: a bound of 98 % of the peak
+/// lies below the static force when an impact adds less than 2 % to it (a short flat at
+/// low speed), and such a cell could never stop (15 % of a flat sweep's cells ran their
+/// whole post-window).
 const MARGIN: f64 = 0.98;
+
+/// The force a bound must stay below for a peak `peak` over the static force `stat`, N.
+fn limit(peak: f64, stat: f64) -> f64 {
+    if peak > stat {
+        stat + MARGIN * (peak - stat)
+    } else {
+        MARGIN * peak
+    }
+}
 /// One run of a flat sweep cell that may stop once settled: `t_quiet_s` is when the
 /// excitation ends (s; nothing excites the model after it). The peak forces and the
 /// zero-load flag are those of the full run; the end time, energy account and statistics
@@ -34,6 +47,7 @@ pub(crate) fn run_until_settled<const N: usize, S: Settle<N>>(
     rs: &RunSettings,
 ) -> Result<Summary> {
     let e_static = sys.energy(0.0, &[0.0; N]);
+    let at_rest = sys.sample(0.0, &[0.0; N]);
     let check = |pk: &super::recorder::Peaks,
                  c: &super::recorder::ContactLog,
                  s: &crate::solver::dopri5::Step<N>| {
@@ -45,8 +59,8 @@ pub(crate) fn run_until_settled<const N: usize, S: Settle<N>>(
             s.t1,
             &s.y1,
             e_static,
-            MARGIN * pk.wheel_rail.best,
-            MARGIN * pk.rail_tie.best,
+            limit(pk.wheel_rail.best, at_rest.wheel_rail_n),
+            limit(pk.rail_tie.best, at_rest.rail_tie_n),
             !lost,
         )
     };

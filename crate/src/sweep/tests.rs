@@ -159,6 +159,18 @@ fn grid_cells_do_not_depend_on_threads_or_the_early_stop() {
     let b = flat_impact_settling(&m, &spec, 30.0 * MPH, FLAT_POST_S, &rs).unwrap();
     assert!(b.t_end_s < a.t_end_s, "{} vs {}", b.t_end_s, a.t_end_s);
     assert_eq!(a.peak_fwz_n, b.peak_fwz_n);
+    // so does it where the impact adds under 2 % to the static load (a bound of 98 % of
+    // the peak, below the static force, could never be met there)
+    let spec = FlatSpec {
+        length_m: 0.5 * INCH,
+        ..spec
+    };
+    let a = flat_impact(&m, &spec, 5.0 * MPH, FLAT_POST_S, &rs).unwrap();
+    let b = flat_impact_settling(&m, &spec, 5.0 * MPH, FLAT_POST_S, &rs).unwrap();
+    let fst = t.fst;
+    assert!(a.peak_fwz_n < fst / 0.98, "{} vs {fst}", a.peak_fwz_n);
+    assert!(b.t_end_s < a.t_end_s, "{} vs {}", b.t_end_s, a.t_end_s);
+    assert_eq!((a.peak_fwz_n, a.peak_ftr_n), (b.peak_fwz_n, b.peak_ftr_n));
 }
 
 #[test]
