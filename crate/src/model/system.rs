@@ -89,6 +89,23 @@ impl<const N: usize, M: Lumped<N>> Ode<N> for M {
         (self.derivative(y, &e, &f), self.sample_of(y, &e, &f))
     }
 
+    #[inline]
+    fn rhs_then_end(
+        &self,
+        t: f64,
+        y_a: &[f64; N],
+        next: impl FnOnce(&[f64; N]) -> [f64; N],
+        out: &mut [f64],
+    ) -> ([f64; N], [f64; N], [f64; N], Sample) {
+        let e = self.excitation().at(t);
+        let k_a = self.derivative(y_a, &e, &self.forces(y_a, &e));
+        let y_b = next(&k_a);
+        let f = self.forces(&y_b, &e);
+        M::event_values(&f, out);
+        let k_b = self.derivative(&y_b, &e, &f);
+        (k_a, y_b, k_b, self.sample_of(&y_b, &e, &f))
+    }
+
     fn scales(&self) -> [f64; N] {
         Lumped::scales(self)
     }

@@ -146,22 +146,27 @@ fn attempt<const N: usize, S: Ode<N>>(
         t + C5 * h,
         &axpy(y, h, [A51, A52, A53, A54], [&k[0], &k[1], &k[2], &k[3]]),
     );
-    k[5] = sys.rhs(
-        t + h,
-        &axpy(
-            y,
-            h,
-            [A61, A62, A63, A64, A65],
-            [&k[0], &k[1], &k[2], &k[3], &k[4]],
-        ),
-    );
-    s.y1 = axpy(
+    // stages 6 and 7 (FSAL) both at t + h: the system may share their input
+    let y6 = axpy(
         y,
         h,
-        [A71, A73, A74, A75, A76],
-        [&k[0], &k[2], &k[3], &k[4], &k[5]],
+        [A61, A62, A63, A64, A65],
+        [&k[0], &k[1], &k[2], &k[3], &k[4]],
     );
-    (k[6], s.end) = sys.rhs_end(t + h, &s.y1, &mut s.g);
+    let kk = &*k;
+    (k[5], s.y1, k[6], s.end) = sys.rhs_then_end(
+        t + h,
+        &y6,
+        |k5| {
+            axpy(
+                y,
+                h,
+                [A71, A73, A74, A75, A76],
+                [&kk[0], &kk[2], &kk[3], &kk[4], k5],
+            )
+        },
+        &mut s.g,
+    );
     let mut sum = 0.0;
     for i in 0..ne {
         let e = h

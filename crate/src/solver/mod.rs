@@ -51,6 +51,24 @@ pub trait Ode<const N: usize> {
         self.events(t, y, out);
         (self.rhs(t, y), self.end(t, y))
     }
+
+    /// The last two stages of an adaptive attempt, which share their time `t`: the
+    /// derivative at `y_a`, the state `next(it)`, and [`Ode::rhs_end`] there — returned
+    /// as (f(t, y_a), y_b, f(t, y_b), End). A system whose input depends on the time alone
+    /// (an excitation) evaluates that input once for both.
+    #[inline]
+    fn rhs_then_end(
+        &self,
+        t: f64,
+        y_a: &[f64; N],
+        next: impl FnOnce(&[f64; N]) -> [f64; N],
+        out: &mut [f64],
+    ) -> ([f64; N], [f64; N], [f64; N], Self::End) {
+        let k_a = self.rhs(t, y_a);
+        let y_b = next(&k_a);
+        let (k_b, end) = self.rhs_end(t, &y_b, out);
+        (k_a, y_b, k_b, end)
+    }
 }
 
 /// What an observer asks the integrator to do after a step.
