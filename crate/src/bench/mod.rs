@@ -78,8 +78,9 @@ pub struct Report {
     pub sweep_cells_per_s: f64,
     /// The same without the early stop (full 20 ms post-window), CPU s.
     pub sweep_full_window_cpu_s: f64,
-    /// Cells whose peaks or zero-load flag differ with and without the early stop, or on
-    /// one thread and on all, 4-DOF and 7-DOF (must be 0).
+    /// Cells whose peaks or zero-load flag differ with and without the early stop, on
+    /// one thread and on all, or between the timed repetitions, 4-DOF and 7-DOF (must
+    /// be 0).
     pub early_stop_changed_cells: usize,
     /// The same sweep on every core: threads, wall s, speed-up over 1 thread (wall).
     pub threads: usize,
@@ -212,11 +213,11 @@ impl Report {
             "machine: {} cores, load average {:.2} (CPU times are this thread's own)\n\
              single 20 ms flat impact (2 in rounded, loaded, 30 mph): {:.1} µs\n\
              Joint No. 50 passage at 65 mph: {:.2} ms\n\
-             {n}x{n} flat sweep (0.5-4 in x 5-100 mph, loaded, 1 thread, rtol {:e}): {:.3} s wall, {:.3} s CPU, {:.0} cells/s\n\
+             {n}x{n} flat sweep (0.5-4 in x 5-100 mph, loaded, 1 thread, rtol {:e}; best of {TIMING_REPS}): {:.3} s wall, {:.3} s CPU, {:.0} cells/s\n\
              the same without the early stop (20 ms post-window run out): {:.3} s CPU; cells changed by the early stop: {}\n\
-             the same on {} threads: {:.3} s wall, {:.2}x over 1 thread\n\
+             the same on {} threads (best of {TIMING_REPS}, alternated with the 1-thread runs): {:.3} s wall, {:.2}x over 1 thread\n\
              max relative error of the peak vs rtol {:e} on {} cells (all): {:.2e}\n\
-             the same sweep with the 7-DOF model (freight car on concrete ties): {:.3} s wall, {:.3} s CPU ({:.3} s CPU without the early stop)\n\
+             the same sweep with the 7-DOF model (freight car on concrete ties; best of {TIMING_REPS}): {:.3} s wall, {:.3} s CPU ({:.3} s CPU without the early stop)\n\
              beam model: one 20 ms flat impact {:.1} ms wall, {:.1} ms CPU; 20x20 sweep on {} threads {:.2} s\n",
             self.cores,
             self.load_average,
@@ -441,7 +442,10 @@ impl Grid {
     }
 
     /// The sweep on one thread with and without the early stop and, with `threads`, on
-    /// every core; the cells that differ between them.
+    /// every core; the cells that differ between them. The one-thread and the threaded
+    /// runs are timed [`TIMING_REPS`] times, alternately, and the best of each is kept:
+    /// this host's other load (a VM's neighbours) only ever adds time, and both figures of
+    /// the speed-up see the same conditions. Every repetition's cells are compared too.
     fn figures(&self, model: &Model, threads: bool) -> Result<SweepFigures> {
         let (l, v) = (&self.lengths, &self.speeds);
         let one = GridOptions {
@@ -452,19 +456,30 @@ impl Grid {
             early_stop: false,
             ..one
         };
-        let (cells, wall_s, cpu_s) = timed(|| self.run(model, l, v, one))?;
+        let all = GridOptions {
+            threads: sweep::threads(),
+            ..one
+        };
+        let (cells, mut wall_s, mut cpu_s) = timed(|| self.run(model, l, v, one))?;
         let (full, _, full_window_cpu_s) = timed(|| self.run(model, l, v, full_opt))?;
         let mut changed = changed_cells(&cells, &full);
-        let (mut n_threads, mut threads_s) = (1, wall_s);
-        if threads {
-            n_threads = sweep::threads();
-            let all = GridOptions {
-                threads: n_threads,
-                ..one
-            };
-            let (par, s, _) = timed(|| self.run(model, l, v, all))?;
-            changed += changed_cells(&cells, &par);
-            threads_s = s;
+        let (mut n_threads, mut threads_s) = (1, f64::INFINITY);
+        for rep in 0..TIMING_REPS {
+            if rep > 0 {
+                let (again, w, c) = timed(|| self.run(model, l, v, one))?;
+                changed += changed_cells(&cells, &again);
+                wall_s = wall_s.min(w);
+                cpu_s = cpu_s.min(c);
+            }
+            if threads {
+                n_threads = all.threads;
+                let (par, s, _) = timed(|| self.run(model, l, v, all))?;
+                changed += changed_cells(&cells, &par);
+                threads_s = threads_s.min(s);
+            }
+        }
+        if !threads {
+            threads_s = wall_s;
         }
         Ok(SweepFigures {
             cells,
@@ -489,6 +504,9 @@ impl Grid {
         ))
     }
 }
+
+/// How often each sweep's one-thread and threaded times are taken (the best is kept).
+pub const TIMING_REPS: usize = 3;
 
 /// Cells whose peaks or zero-load flag differ (bit for bit).
 fn changed_cells(a: &[GridCell], b: &[GridCell]) -> usize {
