@@ -229,84 +229,114 @@ fn search_max<const N: usize>(
     (-fx, x)
 }
 
+/// The state of Brent's search: the bracket [a, b]; x the best point, w the second
+/// best, v the one before w, with their values.
+struct Bracket {
+    a: f64,
+    b: f64,
+    x: f64,
+    fx: f64,
+    w: f64,
+    fw: f64,
+    v: f64,
+    fv: f64,
+}
+
+impl Bracket {
+    /// The step from x to the vertex of the parabola through x, w and v, as p/q with
+    /// q ≥ 0 (q = 0: no parabola).
+    fn parabola(&self) -> (f64, f64) {
+        let (x, w, v) = (self.x, self.w, self.v);
+        let r = (x - w) * (self.fx - self.fv);
+        let q = (x - v) * (self.fx - self.fw);
+        let p = (x - v) * q - (x - w) * r;
+        let q = 2.0 * (q - r);
+        if q > 0.0 {
+            (-p, q)
+        } else {
+            (p, -q)
+        }
+    }
+
+    /// Takes the value `fu` at `u` in: the bracket shrinks to the side that holds the
+    /// smallest value, and x, w, v move on.
+    fn take(&mut self, u: f64, fu: f64) {
+        if fu <= self.fx {
+            if u < self.x {
+                self.b = self.x;
+            } else {
+                self.a = self.x;
+            }
+            (self.v, self.fv) = (self.w, self.fw);
+            (self.w, self.fw) = (self.x, self.fx);
+            (self.x, self.fx) = (u, fu);
+        } else {
+            if u < self.x {
+                self.a = u;
+            } else {
+                self.b = u;
+            }
+            if fu <= self.fw || self.w == self.x {
+                (self.v, self.fv) = (self.w, self.fw);
+                (self.w, self.fw) = (u, fu);
+            } else if fu <= self.fv || self.v == self.x || self.v == self.w {
+                (self.v, self.fv) = (u, fu);
+            }
+        }
+    }
+}
+
 /// Brent's minimiser of `g` on [a, b] (see [`search_max`]): the smallest value found, and
 /// where.
-fn brent_min(g: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
+fn brent_min(g: impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
     const CGOLD: f64 = 0.381_966_011_250_105_1;
-    if b < a {
-        std::mem::swap(&mut a, &mut b);
-    }
-    let span = b - a;
-    let xtol = 1e-12 * span.max(1e-300);
-    let mut x = a + CGOLD * span;
-    let (mut w, mut v) = (x, x);
-    let mut fx = g(x);
-    let (mut fw, mut fv) = (fx, fx);
+    let (a, b) = (a.min(b), a.max(b));
+    let xtol = 1e-12 * (b - a).max(1e-300);
+    let x = a + CGOLD * (b - a);
+    let fx = g(x);
+    let mut br = Bracket {
+        a,
+        b,
+        x,
+        fx,
+        w: x,
+        fw: fx,
+        v: x,
+        fv: fx,
+    };
     let mut evals = 1;
     // d: the last step; e: the step before it (the parabola's safeguard)
     let (mut d, mut e) = (0.0f64, 0.0f64);
     let mut small = 0;
     while evals < SEARCH_EVALS {
+        let (a, b, x) = (br.a, br.b, br.x);
         let m = 0.5 * (a + b);
         if (x - m).abs() <= 2.0 * xtol - 0.5 * (b - a) {
             break;
         }
-        let mut parabolic = false;
-        if e.abs() > xtol {
-            let r = (x - w) * (fx - fv);
-            let q = (x - v) * (fx - fw);
-            let mut p = (x - v) * q - (x - w) * r;
-            let mut q = 2.0 * (q - r);
-            if q > 0.0 {
-                p = -p;
-            } else {
-                q = -q;
+        let (p, q) = if e.abs() > xtol {
+            br.parabola()
+        } else {
+            (0.0, 0.0)
+        };
+        let parabolic =
+            e.abs() > xtol && p.abs() < (0.5 * q * e).abs() && p > q * (a - x) && p < q * (b - x);
+        if parabolic {
+            e = d;
+            d = p / q;
+            if x + d - a < 2.0 * xtol || b - (x + d) < 2.0 * xtol {
+                d = if x < m { xtol } else { -xtol };
             }
-            if p.abs() < (0.5 * q * e).abs() && p > q * (a - x) && p < q * (b - x) {
-                e = d;
-                d = p / q;
-                let u = x + d;
-                if u - a < 2.0 * xtol || b - u < 2.0 * xtol {
-                    d = if x < m { xtol } else { -xtol };
-                }
-                parabolic = true;
-            }
-        }
-        if !parabolic {
+        } else {
             e = if x < m { b - x } else { a - x };
             d = CGOLD * e;
         }
-        let u = if d.abs() >= xtol {
-            x + d
-        } else {
-            x + xtol.copysign(d)
-        };
+        let u = x + if d.abs() >= xtol { d } else { xtol.copysign(d) };
         let fu = g(u);
         evals += 1;
-        let change = (fu - fx).abs();
-        if fu <= fx {
-            if u < x {
-                b = x;
-            } else {
-                a = x;
-            }
-            (v, fv) = (w, fw);
-            (w, fw) = (x, fx);
-            (x, fx) = (u, fu);
-        } else {
-            if u < x {
-                a = u;
-            } else {
-                b = u;
-            }
-            if fu <= fw || w == x {
-                (v, fv) = (w, fw);
-                (w, fw) = (u, fu);
-            } else if fu <= fv || v == x || v == w {
-                (v, fv) = (u, fu);
-            }
-        }
-        small = if parabolic && change <= SEARCH_FTOL * fx.abs() {
+        let change = (fu - br.fx).abs();
+        br.take(u, fu);
+        small = if parabolic && change <= SEARCH_FTOL * br.fx.abs() {
             small + 1
         } else {
             0
@@ -315,7 +345,7 @@ fn brent_min(g: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
             break;
         }
     }
-    (fx, x)
+    (br.fx, br.x)
 }
 
 // The pure window helpers live below the runner (models use them too).

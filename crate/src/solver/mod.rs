@@ -1,6 +1,7 @@
 //! Time integration. One file per method (ode-solvers style): `dopri5` (adaptive
 //! Dormand-Prince 5(4) with dense output and event location) and `rk4` (classical
-//! fixed step, for cross-checks); `events` holds the event location on the dense output.
+//! fixed step, for cross-checks); `events` holds the event location on the dense output,
+//! `step_size` the adaptive step's selection.
 //! Both run under a step budget and return a typed error instead of running unbounded.
 
 // state arrays are indexed in parallel (y, k1..k7, scales): index loops read best
@@ -9,6 +10,7 @@
 pub mod dopri5;
 mod events;
 pub mod rk4;
+mod step_size;
 
 /// A first-order system y' = f(t, y) of `N` states, the first `ne` error-controlled
 /// (the rest are quadratures such as dissipated energy).

@@ -159,11 +159,19 @@ fn grid_cells_do_not_depend_on_threads_or_the_early_stop() {
     let b = flat_impact_settling(&m, &spec, 30.0 * MPH, FLAT_POST_S, &rs).unwrap();
     assert!(b.t_end_s < a.t_end_s, "{} vs {}", b.t_end_s, a.t_end_s);
     assert_eq!(a.peak_fwz_n, b.peak_fwz_n);
-    // so does it where the impact adds under 2 % to the static load (a bound of 98 % of
-    // the peak, below the static force, could never be met there)
+}
+
+#[test]
+fn the_early_stop_applies_where_the_impact_adds_under_two_percent() {
+    // a bound of 98 % of the peak, below the static force, could never be met there
+    let t = crate::presets::table4_2_flat();
+    let m = Model::Four(FourDof::new(&t, DefectSite::Wheel, V_EPS_DEFAULT).unwrap());
+    let mut rs = RunSettings::default();
+    rs.solver.rtol = SWEEP_RTOL;
     let spec = FlatSpec {
+        shape: FlatShape::Rounded,
         length_m: 0.5 * INCH,
-        ..spec
+        radius_m: t.rwhl,
     };
     let a = flat_impact(&m, &spec, 5.0 * MPH, FLAT_POST_S, &rs).unwrap();
     let b = flat_impact_settling(&m, &spec, 5.0 * MPH, FLAT_POST_S, &rs).unwrap();
