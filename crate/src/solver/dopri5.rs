@@ -113,14 +113,28 @@ fn axpy<const N: usize, const M: usize>(
     c: [f64; M],
     k: [&[f64; N]; M],
 ) -> [f64; N] {
-    let mut out = *y;
-    for m in 0..M {
-        let hc = h * c[m];
-        for i in 0..N {
-            out[i] += hc * k[m][i];
+    let hc: [f64; M] = std::array::from_fn(|m| h * c[m]);
+    if N > 16 {
+        // a long state (the 7-DOF's 27): built element by element, where a copy of `y`
+        // to start from is a memcpy call and a stage's result another (−4.7 % of the
+        // 7-DOF's instructions; the short 4-DOF state is 2 % slower so, its copies being
+        // inline moves). The same sums in the same order either way.
+        std::array::from_fn(|i| {
+            let mut acc = y[i];
+            for m in 0..M {
+                acc += hc[m] * k[m][i];
+            }
+            acc
+        })
+    } else {
+        let mut out = *y;
+        for m in 0..M {
+            for i in 0..N {
+                out[i] += hc[m] * k[m][i];
+            }
         }
+        out
     }
-    out
 }
 
 /// One Dormand-Prince attempt of step `h` from (t, y) with `s.k[0]` = f(t, y): the
