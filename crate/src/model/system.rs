@@ -3,7 +3,7 @@
 //! names no model.
 
 use crate::model::excitation::{Excitation, Point};
-use crate::solver::Ode;
+use crate::solver::{LastStages, Ode};
 
 /// What the run needs from an impact model beyond its equations of motion. The last
 /// five states of every model are the quadratures [vehicle, contact, pad, foundation
@@ -95,15 +95,16 @@ impl<const N: usize, M: Lumped<N>> Ode<N> for M {
         t: f64,
         y_a: &[f64; N],
         next: impl FnOnce(&[f64; N]) -> [f64; N],
+        st: LastStages<'_, N>,
         out: &mut [f64],
-    ) -> ([f64; N], [f64; N], [f64; N], Sample) {
+    ) -> Sample {
         let e = self.excitation().at(t);
-        let k_a = self.derivative(y_a, &e, &self.forces(y_a, &e));
-        let y_b = next(&k_a);
-        let f = self.forces(&y_b, &e);
+        *st.k_a = self.derivative(y_a, &e, &self.forces(y_a, &e));
+        *st.y_b = next(st.k_a);
+        let f = self.forces(st.y_b, &e);
         M::event_values(&f, out);
-        let k_b = self.derivative(&y_b, &e, &f);
-        (k_a, y_b, k_b, self.sample_of(&y_b, &e, &f))
+        *st.k_b = self.derivative(st.y_b, &e, &f);
+        self.sample_of(st.y_b, &e, &f)
     }
 
     fn scales(&self) -> [f64; N] {

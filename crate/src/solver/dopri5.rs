@@ -10,7 +10,7 @@
 
 use super::events::{locate, sign_change};
 use super::step_size::{growth, initial_step, shrink};
-use super::{Control, Ode, Settings, Stats};
+use super::{Control, LastStages, Ode, Settings, Stats};
 use crate::error::{Error, Result};
 
 const C2: f64 = 1.0 / 5.0;
@@ -168,8 +168,9 @@ fn attempt<const N: usize, S: Ode<N>>(
         [A61, A62, A63, A64, A65],
         [&k[0], &k[1], &k[2], &k[3], &k[4]],
     );
-    let kk = &*k;
-    (k[5], s.y1, k[6], s.end) = sys.rhs_then_end(
+    let (done, last) = k.split_at_mut(5);
+    let (k5, k6) = last.split_at_mut(1);
+    s.end = sys.rhs_then_end(
         t + h,
         &y6,
         |k5| {
@@ -177,8 +178,13 @@ fn attempt<const N: usize, S: Ode<N>>(
                 y,
                 h,
                 [A71, A73, A74, A75, A76],
-                [&kk[0], &kk[2], &kk[3], &kk[4], k5],
+                [&done[0], &done[2], &done[3], &done[4], k5],
             )
+        },
+        LastStages {
+            k_a: &mut k5[0],
+            y_b: &mut s.y1,
+            k_b: &mut k6[0],
         },
         &mut s.g,
     );

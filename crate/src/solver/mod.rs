@@ -55,22 +55,33 @@ pub trait Ode<const N: usize> {
     }
 
     /// The last two stages of an adaptive attempt, which share their time `t`: the
-    /// derivative at `y_a`, the state `next(it)`, and [`Ode::rhs_end`] there — returned
-    /// as (f(t, y_a), y_b, f(t, y_b), End). A system whose input depends on the time alone
-    /// (an excitation) evaluates that input once for both.
+    /// derivative at `y_a` into `st.k_a`, the state `next(it)` into `st.y_b`, and
+    /// [`Ode::rhs_end`] there (the derivative into `st.k_b`, the events into `out`,
+    /// [`Ode::End`] returned). A system whose input depends on the time alone (an
+    /// excitation) evaluates that input once for both. Written in place: a long state's
+    /// arrays returned by value were copied by memcpy calls.
     #[inline]
     fn rhs_then_end(
         &self,
         t: f64,
         y_a: &[f64; N],
         next: impl FnOnce(&[f64; N]) -> [f64; N],
+        st: LastStages<'_, N>,
         out: &mut [f64],
-    ) -> ([f64; N], [f64; N], [f64; N], Self::End) {
-        let k_a = self.rhs(t, y_a);
-        let y_b = next(&k_a);
-        let (k_b, end) = self.rhs_end(t, &y_b, out);
-        (k_a, y_b, k_b, end)
+    ) -> Self::End {
+        *st.k_a = self.rhs(t, y_a);
+        *st.y_b = next(st.k_a);
+        let (k_b, end) = self.rhs_end(t, st.y_b, out);
+        *st.k_b = k_b;
+        end
     }
+}
+
+/// Where [`Ode::rhs_then_end`] writes: the two derivatives and the state between them.
+pub struct LastStages<'a, const N: usize> {
+    pub k_a: &'a mut [f64; N],
+    pub y_b: &'a mut [f64; N],
+    pub k_b: &'a mut [f64; N],
 }
 
 /// What an observer asks the integrator to do after a step.
