@@ -168,17 +168,18 @@ fn attempt<const N: usize, S: Ode<N>>(
         [A61, A62, A63, A64, A65],
         [&k[0], &k[1], &k[2], &k[3], &k[4]],
     );
+    // k[0..5] are read by the solution's sum; k[5] and k[6] are written
     let (done, last) = k.split_at_mut(5);
     let (k5, k6) = last.split_at_mut(1);
     s.end = sys.rhs_then_end(
         t + h,
         &y6,
-        |k5| {
+        |stage6| {
             axpy(
                 y,
                 h,
                 [A71, A73, A74, A75, A76],
-                [&done[0], &done[2], &done[3], &done[4], k5],
+                [&done[0], &done[2], &done[3], &done[4], stage6],
             )
         },
         LastStages {
