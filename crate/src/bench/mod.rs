@@ -281,7 +281,7 @@ pub fn run(quick: bool) -> Result<Report> {
     let n = if quick { 20 } else { 100 };
     let grid = Grid::new(n, t.rwhl, rs);
     let four = grid.figures(&m, true)?;
-    let (max_err, sampled, reference_rtol) = grid.max_rel_error(&m, &four.cells)?;
+    let max_err = grid.max_rel_error(&m, &four.cells)?;
     let m7 = Model::Seven(crate::model::seven_dof::SevenDof::new(
         &crate::presets::freight_on_concrete(),
         V_EPS_DEFAULT,
@@ -305,8 +305,8 @@ pub fn run(quick: bool) -> Result<Report> {
         thread_speedup: four.wall_s / four.threads_s,
         sweep_max_rel_error: max_err,
         sweep_rtol: rs.solver.rtol,
-        reference_rtol,
-        sampled_cells: sampled,
+        reference_rtol: REFERENCE_RTOL,
+        sampled_cells: four.cells.len(),
         beam_flat_impact_s: beam.0,
         beam_flat_impact_cpu_s: beam.1,
         beam_sweep_20x20_s: beam.2,
@@ -463,7 +463,8 @@ impl Grid {
         let (cells, mut wall_s, mut cpu_s) = timed(|| self.run(model, l, v, one))?;
         let (full, _, full_window_cpu_s) = timed(|| self.run(model, l, v, full_opt))?;
         let mut changed = changed_cells(&cells, &full);
-        let (mut n_threads, mut threads_s) = (1, f64::INFINITY);
+        let n_threads = if threads { all.threads } else { 1 };
+        let mut threads_s = f64::INFINITY;
         for rep in 0..TIMING_REPS {
             if rep > 0 {
                 let (again, w, c) = timed(|| self.run(model, l, v, one))?;
@@ -472,7 +473,6 @@ impl Grid {
                 cpu_s = cpu_s.min(c);
             }
             if threads {
-                n_threads = all.threads;
                 let (par, s, _) = timed(|| self.run(model, l, v, all))?;
                 changed += changed_cells(&cells, &par);
                 threads_s = threads_s.min(s);
@@ -493,15 +493,12 @@ impl Grid {
     }
 
     /// The largest relative error of the wheel/rail peak of every one of `cells`
-    /// against the [`reference_grid`]: (error, cells compared, the reference's rtol).
-    fn max_rel_error(&self, m: &Model, cells: &[GridCell]) -> Result<(f64, usize, f64)> {
+    /// against the [`reference_grid`].
+    fn max_rel_error(&self, m: &Model, cells: &[GridCell]) -> Result<f64> {
         let reference = reference_grid(m, &self.lengths, &self.speeds, self.radius_m)?;
-        let errs = peak_errors(cells, &reference);
-        Ok((
-            errs.iter().copied().fold(0.0, f64::max),
-            cells.len(),
-            REFERENCE_RTOL,
-        ))
+        Ok(peak_errors(cells, &reference)
+            .into_iter()
+            .fold(0.0, f64::max))
     }
 }
 

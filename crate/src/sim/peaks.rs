@@ -33,23 +33,15 @@ pub(crate) struct PeakTracker {
 /// the step's error control did not see.
 const FLAT_RTOL: f64 = 1e-12;
 
-/// Whether `vals` (with `before`, ignored if NaN) agree to [`FLAT_RTOL`] of their largest.
+/// Whether `vals` (with `before`, ignored if NaN: `f64::min` and `max` skip a NaN) agree
+/// to [`FLAT_RTOL`] of their largest.
 #[inline]
 fn is_flat(vals: &[f64], before: f64) -> bool {
-    let mut lo = if before.is_nan() {
-        f64::INFINITY
-    } else {
-        before
-    };
-    let mut hi = if before.is_nan() {
-        f64::NEG_INFINITY
-    } else {
-        before
-    };
-    for &v in vals {
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
+    let (lo, hi) = std::iter::once(before)
+        .chain(vals.iter().copied())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
     hi - lo <= FLAT_RTOL * hi.abs().max(lo.abs())
 }
 
@@ -393,13 +385,12 @@ mod tests {
         for c in [0.13, 0.5, 0.77] {
             let g = |t: f64| -(1e5 * (-(t - c) * (t - c) * 40.0).exp() * (1.0 + 0.3 * (t - c)));
             let (fx, x, n) = minimise(g, 0.0, 1.0);
-            // the maximum of the function, by a dense scan refined around its best
+            // the maximum of the function, by a dense scan
             let best = (0..=100_000)
                 .map(|i| g(i as f64 / 100_000.0))
                 .fold(f64::INFINITY, f64::min);
             assert!(fx <= best + 1e-9 * best.abs(), "{fx} vs {best} at {x}");
             assert!(n <= 12, "{n} evaluations");
-            eprintln!("c {c}: {n} evaluations, {fx} vs {best}");
         }
     }
 

@@ -1,9 +1,9 @@
 //! The early stop of a sweep cell: once the excitation is over the model is autonomous
 //! and dissipative, so its excess energy over the static state can only fall; when that
 //! energy can no longer lift the wheel/rail or the rail/tie force back to 98 % of the
-//! peaks' rise over the static force, nor unload the wheel (if it has not lost contact yet), the rest of the
-//! post-window cannot change a grid cell (peak forces and the zero-load flag) and the
-//! run stops. Used by `sweep::flat_grid` only; every single run integrates to its end.
+//! peaks' rise over the static force, nor unload the wheel (if it has not lost contact
+//! yet), the rest of the post-window cannot change a grid cell (peak forces and the
+//! zero-load flag) and the run stops. Used by `sweep::flat_grid` only; every single run integrates to its end.
 //!
 //! The bound: every element of the 4-DOF model (Table 4-1) is a convex potential (linear
 //! springs, the Hertz spring F ∝ δ^1.5, the rail/tie spring F ∝ δ², gravity) plus a
