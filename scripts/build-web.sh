@@ -6,6 +6,9 @@
 #      wasm-bindgen --target no-modules -> <out_dir>/no-modules/
 #      scripts/web/loader.js            -> <out_dir>/<out_name>-loader.js
 #   3. node_modules/.bin/wasm-opt <args> on each *_bg.wasm (if [wasm-opt] enabled)
+#   3b. [fast] (if enabled): the same crate with the fast profile, wasm-bindgen
+#      --target no-modules (its glue must be the small module's, byte for byte), then
+#      wasm-opt <fast args> -> <out_dir>/no-modules/<out_name>_fast_bg.wasm
 #   4. scripts/gen_presets.py: www/js/presets.js from examples/*.json; then
 #      <site>/ copied to <dist dir>/ (TypeScript declarations left out)
 #   5. scripts/web/stamp_build.py: the build id stamped into every file, build.json
@@ -88,6 +91,29 @@ for f in "${bg_files[@]}"; do
     say "wasm-opt ${CFG_WASM_OPT_ARGS[*]}: $f $before -> $(size "$f") bytes"
   fi
 done
+
+if (( CFG_FAST_ENABLED )); then
+  say "cargo build -p $CFG_PACKAGE --lib --target wasm32-unknown-unknown --profile $CFG_FAST_PROFILE"
+  cargo build -p "$CFG_PACKAGE" --lib --target wasm32-unknown-unknown --profile "$CFG_FAST_PROFILE"
+  raw_fast="$target_dir/wasm32-unknown-unknown/$CFG_FAST_PROFILE/$CFG_ARTIFACT"
+  [[ -f "$raw_fast" ]] || die "cargo produced no $raw_fast"
+  fast_tmp="$(mktemp -d)"
+  wasm-bindgen --target no-modules --out-dir "$fast_tmp" --out-name "$CFG_OUT_NAME" "$raw_fast"
+  # one glue serves both modules only if they export and import the same
+  cmp -s "$fast_tmp/$CFG_OUT_NAME.js" "$CFG_OUT_DIR/no-modules/$CFG_OUT_NAME.js" \
+    || die "the fast module's glue differs from the small module's (profiles $CFG_PROFILE, $CFG_FAST_PROFILE)"
+  fast="$CFG_OUT_DIR/no-modules/${CFG_OUT_NAME}_fast_bg.wasm"
+  if (( CFG_WASM_OPT_ENABLED )); then
+    "$wasm_opt" "${CFG_FAST_WASM_OPT_ARGS[@]}" "$fast_tmp/${CFG_OUT_NAME}_bg.wasm" -o "$fast"
+    say "fast module, wasm-opt ${CFG_FAST_WASM_OPT_ARGS[*]}: $fast $(size "$fast_tmp/${CFG_OUT_NAME}_bg.wasm") -> $(size "$fast") bytes"
+  else
+    cp "$fast_tmp/${CFG_OUT_NAME}_bg.wasm" "$fast"
+    say "fast module (wasm-opt disabled): $fast $(size "$fast") bytes"
+  fi
+  rm -rf "$fast_tmp"
+else
+  say "fast module disabled in wasm-pack.toml"
+fi
 
 python3 scripts/gen_presets.py # www/js/presets.js from examples/*.json
 say "copy $CFG_SITE/ -> $CFG_DIST_DIR/"

@@ -28,6 +28,7 @@ SCHEMA = {
         "targets": list,
     },
     "wasm-opt": {"enabled": bool, "args": list},
+    "fast": {"enabled": bool, "profile": str, "wasm_opt_args": list},
     "dist": {"dir": str, "page": str, "single_file": str},
 }
 
@@ -102,8 +103,13 @@ def check(cfg: dict) -> None:
     targets = cfg["build.targets"]
     if not targets or any(t not in KNOWN_TARGETS for t in targets) or len(set(targets)) != len(targets):
         raise ConfigError(f"build.targets must be distinct values among {KNOWN_TARGETS}, got {targets}")
-    if not all(isinstance(a, str) for a in cfg["wasm-opt.args"]):
-        raise ConfigError("wasm-opt.args must be a list of strings")
+    for key in ("wasm-opt.args", "fast.wasm_opt_args"):
+        if not all(isinstance(a, str) for a in cfg[key]):
+            raise ConfigError(f"{key} must be a list of strings")
+    if cfg["fast.enabled"] and "no-modules" not in cfg["build.targets"]:
+        raise ConfigError('fast.enabled needs "no-modules" in build.targets (the page loads the no-modules glue)')
+    if cfg["fast.enabled"] and cfg["fast.profile"] == cfg["build.profile"]:
+        raise ConfigError("fast.profile must differ from build.profile (else the two modules are the same)")
     name = cfg["build.out_name"]
     if not name or "/" in name or name.startswith("."):
         raise ConfigError(f"build.out_name = {name!r} must be a plain file name")
@@ -130,6 +136,9 @@ def shell_assignments(cfg: dict) -> str:
         "CFG_TARGETS=(" + " ".join(q(t) for t in cfg["build.targets"]) + ")",
         f"CFG_WASM_OPT_ENABLED={1 if cfg['wasm-opt.enabled'] else 0}",
         "CFG_WASM_OPT_ARGS=(" + " ".join(q(a) for a in cfg["wasm-opt.args"]) + ")",
+        f"CFG_FAST_ENABLED={1 if cfg['fast.enabled'] else 0}",
+        f"CFG_FAST_PROFILE={q(cfg['fast.profile'])}",
+        "CFG_FAST_WASM_OPT_ARGS=(" + " ".join(q(a) for a in cfg["fast.wasm_opt_args"]) + ")",
         f"CFG_DIST_DIR={q(cfg['dist.dir'])}",
         f"CFG_DIST_PAGE={q(cfg['dist.page'])}",
         f"CFG_SINGLE_FILE={q(cfg['dist.single_file'])}",

@@ -14,6 +14,14 @@
 //                      id="railimpact-wasm"> (written by scripts/make_single_file.py);
 //   served build:      fetched from no-modules/__OUT_NAME___bg.wasm next to this file;
 //   worker:            posted by railimpactWorker(), so it is compiled only once.
+// The fast module (wasm-pack.toml [fast]; served build only): the same crate built for
+// speed, no-modules/__OUT_NAME___fast_bg.wasm, with the same glue. Fetched and compiled
+// FAST_DELAY_MS after the page's own module is ready (so it never competes with the
+// first result), checked against its hash like the other; from then on
+// railimpactWorker() posts it instead, and window gets a "railimpact-fast" event
+// (detail { ok }). railimpactFastReady() says whether it is in use; in a worker,
+// self.railimpactFast says which module the worker was given. If it cannot be loaded
+// the page keeps the small module: the results are the same, only slower.
 // Builds (scripts/web/stamp_build.py): the built copy knows its build id and the SHA-256
 // of its wasm. The page's compile checks the fetched bytes against that hash, and a
 // worker refuses a module posted by a page of another build, so glue and wasm of two
@@ -30,6 +38,8 @@
   var WORKER_WAIT_MS = 30000;
   var BUILD = known("__RAILIMPACT_BUILD__");
   var WASM_SHA256 = known("__RAILIMPACT_WASM_SHA256__");
+  var FAST_SHA256 = known("__RAILIMPACT_FAST_SHA256__");
+  var FAST_DELAY_MS = 1500;
   var inWindow = typeof document !== "undefined";
 
   // Captured while this script runs: currentScript is null later.
@@ -38,6 +48,8 @@
   var wasmUrl = inWindow
     ? new URL("no-modules/" + OUT_NAME + "_bg.wasm", self_ && self_.src ? self_.src : document.baseURI).href
     : null;
+  var fastUrl = wasmUrl ? wasmUrl.replace(/_bg\.wasm$/, "_fast_bg.wasm") : null;
+  var fastModule = null; // the compiled fast module, once loaded
   var modulePromise = null;
   var initPromise = null;
   var workerBlobUrls = {};
@@ -62,8 +74,8 @@
     var worker = new Worker(embedded() ? workerBlobUrl(path) : new URL(path, document.baseURI).href, options);
     wasmModule().then(
       function (module) {
-        var msg = { railimpactBuild: BUILD };
-        msg[INIT_KEY] = module;
+        var msg = { railimpactBuild: BUILD, railimpactFast: !!fastModule };
+        msg[INIT_KEY] = fastModule || module;
         worker.postMessage(msg);
       },
       function (err) {
@@ -105,6 +117,7 @@
     p.then(
       function () {
         status("ready");
+        if (FAST_SHA256 && !embedded() && location.protocol !== "file:") setTimeout(loadFast, FAST_DELAY_MS);
       },
       function () {
         status("error");
@@ -125,18 +138,46 @@
         "Serve it (scripts/serve.sh) or open the single-file build railimpact.html."));
     }
     status("download", 0, 0);
-    return fetch(wasmUrl, { credentials: "same-origin" }).then(function (resp) {
-      if (!resp.ok) throw new Error("railimpact: cannot load " + wasmUrl + ": HTTP " + resp.status);
+    return fetchCompiled(wasmUrl, WASM_SHA256, true);
+  }
+
+  /** The fast module: fetched, checked and compiled; handed to new workers from then on. */
+  function loadFast() {
+    fetchCompiled(fastUrl, FAST_SHA256, false).then(
+      function (m) {
+        fastModule = m;
+        fastEvent(true);
+      },
+      function (err) {
+        if (global.console) console.warn("railimpact: the fast module was not loaded (the small one stays in use):", err);
+        fastEvent(false);
+      }
+    );
+  }
+
+  function fastEvent(ok) {
+    try {
+      global.dispatchEvent(new CustomEvent("railimpact-fast", { detail: { ok: ok } }));
+    } catch (e) {
+      /* a listener's error is not the loader's */
+    }
+  }
+
+  /** The wasm at `url` compiled (while it streams in, where the server says it is wasm),
+   * its bytes checked against `sha` (hex; none if empty); `report`: download events. */
+  function fetchCompiled(url, sha, report) {
+    return fetch(url, { credentials: "same-origin" }).then(function (resp) {
+      if (!resp.ok) throw new Error("railimpact: cannot load " + url + ": HTTP " + resp.status);
       var type = (resp.headers.get("Content-Type") || "").split(";")[0].trim();
       var total = Number(resp.headers.get("Content-Length")) || 0;
-      var counted = counting(resp, total);
-      var check = WASM_SHA256 && global.crypto && crypto.subtle ? counted.clone() : null;
+      var counted = report ? counting(resp, total) : resp;
+      var check = sha && global.crypto && crypto.subtle ? counted.clone() : null;
       var compiled;
       if (typeof WebAssembly.compileStreaming === "function" && type === "application/wasm") {
         compiled = WebAssembly.compileStreaming(counted); // compiled while it downloads
       } else {
         compiled = counted.arrayBuffer().then(function (buf) {
-          status("compile", buf.byteLength, total);
+          if (report) status("compile", buf.byteLength, total);
           return WebAssembly.compile(buf);
         });
       }
@@ -144,7 +185,7 @@
       var verified = check.arrayBuffer().then(function (buf) {
         return crypto.subtle.digest("SHA-256", buf);
       }).then(function (d) {
-        if (hex(d) !== WASM_SHA256) {
+        if (hex(d) !== sha) {
           throw new Error("railimpact: the wasm file is not the one of this page's build (" + BUILD +
             "): a new version was being deployed while the page loaded. Reload the page.");
         }
@@ -202,7 +243,10 @@
         if (other && other.length) {
           reject(new Error("railimpact: this page is build " + d.railimpactBuild + " but its worker files are build " +
             other[0] + ": a new version was installed. Reload the page."));
-        } else if (d[INIT_KEY] instanceof WebAssembly.Module) resolve(d[INIT_KEY]);
+        } else if (d[INIT_KEY] instanceof WebAssembly.Module) {
+          global.railimpactFast = !!d.railimpactFast;
+          resolve(d[INIT_KEY]);
+        }
         else reject(new Error(d.railimpactWasmError || "railimpact: the page could not load the wasm"));
       }
       global.addEventListener("message", onMessage);
@@ -238,7 +282,12 @@
 
   global.railimpactInit = railimpactInit;
   global.railimpactBuild = BUILD;
-  if (inWindow) global.railimpactWorker = railimpactWorker;
+  if (inWindow) {
+    global.railimpactWorker = railimpactWorker;
+    global.railimpactFastReady = function () {
+      return !!fastModule;
+    };
+  }
   // the page: start the download now, while the page's own scripts load; a worker:
   // listen for the module from the first moment
   wasmModule();

@@ -17,8 +17,9 @@ single file carries the same stamps). What it does, in order:
        scripts at the end of the body are otherwise fetched one after another (Chromium
        holds back late-body scripts while the wasm downloads: 25 round trips, ~4 s of a
        cold load on Fast 3G), preloaded they arrive together and still run in order;
-     and replaces __RAILIMPACT_BUILD__ / __RAILIMPACT_WASM_SHA256__ in the loader
-     (it checks the wasm it compiles against that hash);
+     and replaces __RAILIMPACT_BUILD__ / __RAILIMPACT_WASM_SHA256__ (and, when the
+     build has the fast module, __RAILIMPACT_FAST_SHA256__) in the loader (it checks
+     each wasm it compiles against its hash);
   3. writes build.json, {"build": id, "files": {path: sha256 hex}} of every file the
      service worker precaches (all but the service worker itself, build.json, the
      single file and precompressed copies), hashes taken after stamping;
@@ -87,14 +88,22 @@ def stamp(root: Path, page: str, sw: str, single: str) -> dict:
     exclude = {sw, MANIFEST, single}
     files = site_files(root, exclude)
     build = build_id(root, files)
-    wasm = [f for f in files if f.endswith("_bg.wasm") and "/no-modules/" in f]
+    def sha(rel: str) -> str:
+        return hashlib.sha256((root / rel).read_bytes()).hexdigest()
+
     for rel in files:
         p = root / rel
         if rel.endswith(".js"):
             text = p.read_text(encoding="utf-8")
-            if rel.endswith("-loader.js") and wasm:
-                digest = hashlib.sha256((root / wasm[0]).read_bytes()).hexdigest()
-                text = text.replace("__RAILIMPACT_WASM_SHA256__", digest)
+            if rel.endswith("-loader.js"):
+                # pkg/<name>-loader.js -> pkg/no-modules/<name>_bg.wasm, <name>_fast_bg.wasm
+                base = rel[: -len("-loader.js")]
+                pkg, name = base.rsplit("/", 1) if "/" in base else ("", base)
+                nm = f"{pkg}/no-modules/" if pkg else "no-modules/"
+                for mark, wasm in (("__RAILIMPACT_WASM_SHA256__", f"{nm}{name}_bg.wasm"),
+                                   ("__RAILIMPACT_FAST_SHA256__", f"{nm}{name}_fast_bg.wasm")):
+                    if wasm in files:
+                        text = text.replace(mark, sha(wasm))
             text = text.replace("__RAILIMPACT_BUILD__", build)
             p.write_text(text + stamp_line(build), encoding="utf-8")
         elif rel.endswith(".css"):

@@ -8,13 +8,17 @@
 //                             of `railimpact --threads 1 run` on the 20 x 100 part of the
 //                             grid (same tolerance), timed in this run alternately with the
 //                             page's warm thread, so both see the machine's load. Target <= 1.5.
-//   per_cell_one_thread_warm_over_native  the 20 x 100 document on the page's thread after
-//                             a warm-up (best of 3) over native (best of 3): the core's wasm
-//                             speed without worker start-up or tier-up.
+//   per_cell_one_worker_warm_over_native  the 20 x 100 document on one warm worker (the
+//                             module the page's workers run: the fast one, `fast_module`,
+//                             which the bench waits for), best of 3, over native (best of 3):
+//                             the core's wasm speed without worker start-up or tier-up.
 //                             Target <= 1.3.
+//   per_cell_one_thread_warm_over_native  the same on the page's own thread, whose module is
+//                             the small one (it runs no time-domain kind itself). Reported.
 //   wasm_opt_bytes, wasm_gzip_bytes, wasm_brotli_bytes  dist/pkg/no-modules/railimpact_bg.wasm
 //                             after wasm-opt and its precompressed copies. Targets <= 400 KB
-//                             and <= 170 KB gzipped.
+//                             and <= 170 KB gzipped. fast_wasm_bytes, fast_wasm_brotli_bytes:
+//                             the fast module (fetched after the first result), reported.
 //   beam_flat_impact_s        the beam model ("model": "beam"), one 20 ms flat impact (2 in
 //                             rounded, loaded car, 30 mph), warm, page thread. Target <= 60 ms.
 //   beam_sweep_20x20_workers_s  a 20 x 20 beam flat sweep split over the page's workers
@@ -63,6 +67,12 @@ async function main() {
   const page = await ctx.newPage();
   await page.goto(url + "index.html");
   await page.waitForFunction(() => document.body.dataset.firstResult === "1");
+  // the loader's fast module (wasm-pack.toml [fast]) arrives after the first result; the
+  // sweeps below run on it, as they do for a user who has had the page open a few seconds
+  const fast = await page
+    .waitForFunction(() => window.railimpactFastReady && window.railimpactFastReady(), null, { timeout: 60000 })
+    .then(() => true, () => false);
+  log(`fast module in use: ${fast}`);
 
   // the sweep, as a user runs it
   await page.click("#tab-flat");
@@ -113,17 +123,29 @@ async function main() {
     if (existsSync(bin)) execFileSync(bin, ["--threads", "1", "run", docFile], opts);
     return (performance.now() - t) / 1000 / 2000;
   };
+  // and on one warm worker, where the page runs every time-domain calculation (the fast
+  // module once loaded): the run's message to its answer, a result of 2,000 cells
+  const workerOnce = () =>
+    page.evaluate(async (doc) => {
+      const t = performance.now();
+      await RI.calc.run("bench-one", doc);
+      return (performance.now() - t) / 1000 / 2000;
+    }, doc20);
   await wasmOnce(); // warm-up: tier-up of the wasm code
+  await workerOnce();
   const ws = [];
+  const wk = [];
   const ns = [];
   for (let i = 0; i < 3; i++) {
     ns.push(nativeOnce());
     ws.push(await wasmOnce());
+    wk.push(await workerOnce());
   }
   rmSync(docFile, { force: true });
   const single = Math.min(...ws);
+  const singleWorker = Math.min(...wk);
   const nativeSame = existsSync(bin) ? Math.min(...ns) : nativePerCell;
-  log(`one thread, warm: ${(single * 1e6).toFixed(1)} µs per cell; native, same document, same window: ${(nativeSame * 1e6).toFixed(1)} µs (bench --json: ${(nativePerCell * 1e6).toFixed(1)} µs)`);
+  log(`one thread, warm: page's module ${(single * 1e6).toFixed(1)} µs per cell, one worker (${fast ? "fast" : "page's"} module) ${(singleWorker * 1e6).toFixed(1)} µs; native, same document, same window: ${(nativeSame * 1e6).toFixed(1)} µs (bench --json: ${(nativePerCell * 1e6).toFixed(1)} µs)`);
 
   // the beam model: one 20 ms flat impact on this thread (warm), and a 20 x 20 sweep on
   // the page's workers
@@ -201,6 +223,7 @@ async function main() {
   }
 
   const wasmPath = join(DIST, "pkg", "no-modules", "railimpact_bg.wasm");
+  const fastPath = join(DIST, "pkg", "no-modules", "railimpact_fast_bg.wasm");
   const wasmBytes = statSync(wasmPath).size;
   const sizeOf = (p) => (existsSync(p) ? statSync(p).size : NaN);
   const perCell = (sweepS * workers) / 10000;
@@ -211,10 +234,14 @@ async function main() {
     wasm_opt_bytes: wasmBytes,
     first_result_cached_s: Number(firsts[1].toFixed(3)),
     native_sweep_100x100_s: Number((10000 * nativePerCell).toFixed(3)),
+    fast_module: fast,
+    per_cell_one_worker_warm_over_native: Number((singleWorker / nativeSame).toFixed(2)),
     per_cell_one_thread_warm_over_native: Number((single / nativeSame).toFixed(2)),
     native_per_cell_same_window_s: Number(nativeSame.toPrecision(4)),
     wasm_gzip_bytes: sizeOf(wasmPath + ".gz"),
     wasm_brotli_bytes: sizeOf(wasmPath + ".br"),
+    fast_wasm_bytes: sizeOf(fastPath),
+    fast_wasm_brotli_bytes: sizeOf(fastPath + ".br"),
     beam_flat_impact_s: Number(beamImpact.toFixed(4)),
     beam_sweep_20x20_workers_s: Number(beamSweep.s.toFixed(3)),
     cold_fast3g_first_result_s: cold.fast3g ?? null,
@@ -227,8 +254,9 @@ async function main() {
   console.log(JSON.stringify(out));
   const targets = [
     ["page's 100 x 100 sweep on workers, per cell over native", out.per_cell_wasm_over_native, 1.5, "x"],
-    ["one warm thread, per cell over native", out.per_cell_one_thread_warm_over_native, 1.3, "x"],
-    ["wasm after wasm-opt", out.wasm_opt_bytes / 1000, 400, "KB"],
+    ["one warm thread (a worker, the module it runs), per cell over native", out.per_cell_one_worker_warm_over_native, 1.3, "x"],
+    ["one warm thread (the page's own, small module), per cell over native", out.per_cell_one_thread_warm_over_native, 1.3, "x"],
+    ["wasm after wasm-opt (the page's module; the fast one is fetched after the first result)", out.wasm_opt_bytes / 1000, 400, "KB"],
     ["wasm gzipped", out.wasm_gzip_bytes / 1000, 170, "KB"],
     ["beam model, one 20 ms flat impact", out.beam_flat_impact_s * 1e3, 60, "ms"],
     ["beam model, 20 x 20 sweep on the page's workers", out.beam_sweep_20x20_workers_s, 10, "s"],

@@ -4,7 +4,8 @@
 //            builds, the new build is offered ("a new version is ready") and applied
 //            on Reload, also after a browser restart; then a rollback the same way;
 //   build    precompressed .br/.gz beside the wasm and scripts; the loading state
-//            names the stage.
+//            names the stage; scripts preloaded; the workers' fast module (fetched
+//            after the first result, the same results as the page's module).
 // reliability-inputs.mjs and reliability-links.mjs have the other reliability checks.
 // Uses www/ and the wasm in www/pkg from scripts/build-web.sh, and dist/ for the
 // loading check. Prints one line per check; exits 1 on a failure.
@@ -224,6 +225,43 @@ async function main() {
     const firstEnd = Math.min(...t.map((x) => x[1]));
     assert(t.length >= scripts.length && lastStart < firstEnd, `${t.length} scripts; the last started at ${lastStart.toFixed(0)} ms, the first ended at ${firstEnd.toFixed(0)} ms`);
     return `${scripts.length} scripts preloaded; all ${t.length} requested by ${lastStart.toFixed(0)} ms, before the first arrived (${firstEnd.toFixed(0)} ms)`;
+  });
+
+  await check("build: the workers run the fast module, fetched after the first result, with the page's results to the bit", async () => {
+    assert(existsSync(join(DIST, "pkg/no-modules/railimpact_fast_bg.wasm")), "no pkg/no-modules/railimpact_fast_bg.wasm in dist/ (wasm-pack.toml [fast])");
+    const ctx = await launch({ viewport: { width: 1366, height: 900 } });
+    const p = await newPage(ctx, "fast");
+    await p.goto(page0);
+    await ready(p);
+    await p.waitForFunction(() => window.railimpactFastReady(), null, { timeout: 60000 });
+    const r = await p.evaluate(async () => {
+      const res = performance.getEntriesByType("resource");
+      const small = res.find((e) => /\/railimpact_bg\.wasm$/.test(e.name));
+      const fast = res.find((e) => /\/railimpact_fast_bg\.wasm$/.test(e.name));
+      const first = performance.getEntriesByName("ri-first-result")[0];
+      // a time-domain run and a sweep on a worker (the fast module now) and on the page's
+      // own module; every number printed shortest-round-trip, so equal text = equal bits
+      const text = (v) => JSON.stringify(v, (k, x) => (x instanceof Float64Array ? Array.from(x) : x));
+      const docs = [
+        { version: 1, kind: "impact", units: "us", inputs: { speed: "65 mph", vehicle_track: { preset: "table4_2_joint" }, excitations: [{ type: "joint", preset: "joint50" }], p2_lowpass: "200 Hz" } },
+        { version: 1, kind: "flat_sweep", units: "us", inputs: { vehicle_track: { preset: "table4_2_flat" }, shape: "rounded", length_min: "0.5 in", length_max: "4 in", length_count: 8, speed_min: "5 mph", speed_max: "100 mph", speed_count: 12 } },
+      ];
+      const w = await railimpactInit();
+      const same = [];
+      for (const d of docs) {
+        const a = text(await RI.calc.run("fast-check", d));
+        const b = text(w.runScenario(JSON.stringify(d)));
+        same.push([d.kind, a === b, a.length]);
+      }
+      return { smallEnd: small && small.responseEnd, fastStart: fast && fast.startTime, first: first && first.startTime, onFast: RI.calc.onFast("fast-check"), same };
+    });
+    await ctx.close();
+    assert(r.fastStart !== undefined && r.smallEnd !== undefined, "resources: " + JSON.stringify(r));
+    // the loader waits FAST_DELAY_MS (1.5 s) after the page's module is ready
+    assert(r.fastStart >= r.smallEnd + 1000, `fast module requested at ${r.fastStart} ms, the page's wasm arrived at ${r.smallEnd} ms`);
+    assert(r.onFast, "the worker's answers say it ran the page's (small) module");
+    for (const [kind, eq, n] of r.same) assert(eq && n > 1000, `${kind}: the worker's result differs from the page module's (${n} chars)`);
+    return `fast module requested ${(r.fastStart - r.smallEnd).toFixed(0)} ms after the page's arrived (first result at ${r.first.toFixed(0)} ms); ${r.same.map((x) => `${x[0]} ${x[2]} chars equal`).join(", ")}`;
   });
 
   await check("no page errors on any page", () => assertNoPageErrors(watched, { ignore: EXPECTED_LOAD_ERRORS }));

@@ -5,6 +5,9 @@ if (typeof railimpactInit === "undefined") {
   importScripts("../pkg/no-modules/railimpact.js", "../pkg/railimpact-loader.js");
 }
 const ready = railimpactInit();
+// which module this worker was given (the loader's fast one or the page's own): told
+// with every answer, so the page can replace a worker left on the small module
+const done = (m, transfer) => self.postMessage(Object.assign(m, { fast: self.railimpactFast === true }), transfer || []);
 
 self.onmessage = async (e) => {
   const msg = e.data || {};
@@ -18,11 +21,11 @@ self.onmessage = async (e) => {
   }
   try {
     if (msg.op === "validate") {
-      self.postMessage({ id, result: wasm.validationRows() });
+      done({ id, result: wasm.validationRows() });
       return;
     }
     if (msg.op === "split") {
-      self.postMessage({ id, result: wasm.flatSweepSplit(msg.text, msg.workers) });
+      done({ id, result: wasm.flatSweepSplit(msg.text, msg.workers) });
       return;
     }
     let last = 0;
@@ -41,9 +44,9 @@ self.onmessage = async (e) => {
       },
       budget
     );
-    self.postMessage({ id, result: out }, buffers(out));
+    done({ id, result: out }, buffers(out));
   } catch (err) {
-    self.postMessage({ id, error: Array.isArray(err) ? err : [{ field: "", message: String((err && err.message) || err) }] });
+    done({ id, error: Array.isArray(err) ? err : [{ field: "", message: String((err && err.message) || err) }] });
   }
 };
 

@@ -40,6 +40,9 @@
         return;
       }
       this.job = null;
+      this.fast = m.fast === true;
+      // a worker still on the small module is replaced once the fast one is ready
+      if (m.fast === false && window.railimpactFastReady && window.railimpactFastReady()) this.stop();
       if (m.error) job.reject(m.error);
       else job.resolve(m.result);
     }
@@ -76,6 +79,16 @@
   function channel(name) {
     return channels[name] || (channels[name] = new Channel(name));
   }
+
+  // The loader's fast module is ready (pkg/railimpact-loader.js): workers created from
+  // now on get it, so the idle ones are ended (a busy one finishes its run first, on
+  // the small module, and is replaced after it).
+  window.addEventListener("railimpact-fast", (e) => {
+    if (!e.detail || !e.detail.ok) return;
+    Object.keys(channels).forEach((n) => {
+      if (!channels[n].job) channels[n].stop();
+    });
+  });
 
   RI.calc = {
     CANCELLED: [{ field: "", message: "cancelled" }],
@@ -145,6 +158,11 @@
 
     cancel(name) {
       if (channels[name]) channels[name].cancel();
+    },
+
+    /** Whether channel `name`'s worker said in its last answer that it runs the fast module. */
+    onFast(name) {
+      return !!(channels[name] && channels[name].fast);
     },
 
     workerCount() {
