@@ -8,8 +8,12 @@
 //! account, each rate ≥ 0). With y = 0 the static equilibrium, the excess energy
 //! E − E_static is the sum of each element's Bregman divergence D(δ) = U(δ) − U(δ*) −
 //! F*(δ − δ*) ≥ 0 and of the kinetic energy, so each is at most the excess energy now,
-//! at all later times. A force bound follows from D(δ_lim) > E_excess (the spring part)
-//! plus the damper at the largest relative speed that kinetic energy allows.
+//! at all later times. The kinetic energy of the relative motion of the two bodies an
+//! element joins is at least ½μḋ² (μ their reduced mass), and the element's divergence
+//! and that kinetic energy share the excess energy: D(δ) + ½μḋ² ≤ E_excess bounds the
+//! spring and damper force together (`spring_damper_bounded`; each at the whole excess
+//! energy at once, as before, is a bound too, but up to 8 % of a 4-DOF cell's steps
+//! later).
 
 use crate::model::system::ImpactSystem;
 use crate::model::{four_dof, seven_dof};
@@ -35,48 +39,132 @@ pub trait Settle<const N: usize>: ImpactSystem<N> {
     ) -> bool;
 }
 
-/// The Hertz contact (Table 4-1 row 7, F = (2 K_H δ/3)^1.5, U = F δ / 2.5, static
-/// approach `dzh` m under `fst` N, damping `ch` N·s/m): whether with excess energy `e` (J)
-/// and a closing rate of at most `v` (m/s) the force stays below `fwz_lim` (N) and, when
-/// `keep_contact`, above zero.
-fn contact_bounded(
-    kh: f64,
-    dzh: f64,
+/// A stiffening spring of the bounds, carrying f ≥ 0 (N) at the deflection d(f) =
+/// d_st·(f/f_st)^p: the Hertz contact (p = 2/3, Table 4-1 row 7, U = F δ / 2.5) and the
+/// rail/tie pad in compression (p = 1/2, rows 11-14 with K_J = K_r, U = F δ / 3); the
+/// static force `fst` N at the deflection `dst` m.
+#[derive(Debug, Clone, Copy)]
+struct Spring {
     fst: f64,
-    ch: f64,
-    v: f64,
-    e: f64,
-    fwz_lim: f64,
-    keep_contact: bool,
-) -> bool {
-    let u_star = fst * dzh / 2.5;
-    // the Bregman divergence of the spring at the approach where it carries f
-    let breg = |f: f64| {
-        let d = 1.5 / kh * f.cbrt() * f.cbrt();
-        f * d / 2.5 - u_star - fst * (d - dzh)
-    };
-    let fh_lim = fwz_lim - ch * v;
-    if !(fh_lim > fst && breg(fh_lim) > e) {
-        return false;
-    }
-    if keep_contact {
-        // the spring part stays above the largest damper pull
-        let fh_low = ch * v * 1.01;
-        if !(fh_low < fst && breg(fh_low) > e) {
-            return false;
-        }
-    }
-    true
+    dst: f64,
+    law: Law,
 }
 
-/// The rail/tie pad in compression (rows 11-14 with K_J = K_r away from a joint:
-/// F = (K_r δ/2)², U = F δ / 3, static deflection `dzr` m under `fst` N, damping at most
-/// `c` N·s/m): whether with excess energy `e` (J) and a deflection rate of at most `v`
-/// (m/s) the force stays below `ftr_lim` (N).
-fn pad_bounded(kr: f64, dzr: f64, fst: f64, c: f64, v: f64, e: f64, ftr_lim: f64) -> bool {
-    let fr_lim = ftr_lim - c * v;
-    let d = 2.0 * fr_lim.sqrt() / kr;
-    fr_lim > fst && fr_lim * d / 3.0 - fst * dzr / 3.0 - fst * (d - dzr) > e
+#[derive(Debug, Clone, Copy)]
+enum Law {
+    Hertz,
+    Pad,
+}
+
+impl Spring {
+    fn exponent(&self) -> f64 {
+        match self.law {
+            Law::Hertz => 2.0 / 3.0,
+            Law::Pad => 0.5,
+        }
+    }
+
+    /// d(f), m.
+    fn deflection(&self, f: f64) -> f64 {
+        let x = f.max(0.0) / self.fst;
+        self.dst
+            * match self.law {
+                Law::Hertz => x.cbrt() * x.cbrt(),
+                Law::Pad => x.sqrt(),
+            }
+    }
+
+    /// The Bregman divergence of its potential U = p/(1+p)·f·d at the deflection where it
+    /// carries f, D(f) = U(f) − U(f_st) − f_st·(d − d_st) ≥ 0 (J), and its first two
+    /// derivatives in f: p·d·(1 − f_st/f) and p·d/f·(p(1 − f_st/f) + f_st/f), convex in f.
+    fn divergence(&self, f: f64) -> (f64, f64, f64) {
+        let p = self.exponent();
+        let d = self.deflection(f);
+        let value = p / (1.0 + p) * (f * d - self.fst * self.dst) - self.fst * (d - self.dst);
+        if f <= 0.0 {
+            return (value, f64::NEG_INFINITY, f64::INFINITY);
+        }
+        let r = self.fst / f;
+        (value, p * d * (1.0 - r), p * d / f * (p * (1.0 - r) + r))
+    }
+}
+
+/// Whether the spring `s` with a damper of at most `c` N·s/m beside it keeps its force
+/// f + c·ḋ below `lim` (N) and, when `low`, above zero, while the excess energy `e` (J)
+/// bounds the sum of the spring's divergence and the kinetic energy of the relative
+/// motion: D(f) + ½μḋ² ≤ e (μ the reduced mass of the two bodies it joins, 1/μ =
+/// `inv_mu` 1/kg; Cauchy-Schwarz). The energy is shared: with κ = μ/(2c²), f + c·ḋ < lim
+/// for every such state iff g(f) = D(f) + κ(lim − f)² > e on [f_st, lim], and f − c|ḋ| >
+/// 0 iff D(f) + κf² > e on [0, f_st], both convex ([`convex_min_above`]). Where the
+/// speed's bound alone suffices (the whole energy as kinetic energy and as divergence at
+/// once, the earlier test) the answer is taken from it.
+fn spring_damper_bounded(s: &Spring, c: f64, inv_mu: f64, e: f64, lim: f64, low: bool) -> bool {
+    if !(lim > s.fst && s.divergence(lim).0 > e) {
+        return false; // the spring alone could reach lim
+    }
+    let v = (2.0 * e * inv_mu).sqrt();
+    let k2 = c * c * inv_mu;
+    let upper = {
+        let f = lim - c * v;
+        (f > s.fst && s.divergence(f).0 > e)
+            || (k2 > 0.0 && {
+                let kappa = 0.5 / k2;
+                convex_min_above(
+                    |f| {
+                        let (g, g1, g2) = s.divergence(f);
+                        let r = lim - f;
+                        (g + kappa * r * r, g1 - 2.0 * kappa * r, g2 + 2.0 * kappa)
+                    },
+                    s.fst,
+                    lim,
+                    e,
+                )
+            })
+    };
+    if !upper || !low {
+        return upper;
+    }
+    let f = c * v;
+    (f < s.fst && s.divergence(f).0 > e)
+        || (k2 > 0.0 && {
+            let kappa = 0.5 / k2;
+            convex_min_above(
+                |f| {
+                    let (g, g1, g2) = s.divergence(f);
+                    (g + kappa * f * f, g1 + 2.0 * kappa * f, g2 + 2.0 * kappa)
+                },
+                0.0,
+                s.fst,
+                e,
+            )
+        })
+}
+
+/// Whether the convex g (its value, slope and curvature at a point) stays above `e` on
+/// [lo, hi]: the minimum is bracketed by the slope's sign, approached by Newton steps
+/// inside the bracket (a bisection where one leaves it), and bounded below by a point's
+/// tangent over the bracket [a, b] that holds it, g ≥ g(x) − |g'(x)|·(b − a). `false` as
+/// soon as a point is at or below `e`, and when 40 evaluations leave it undecided.
+fn convex_min_above(g: impl Fn(f64) -> (f64, f64, f64), lo: f64, hi: f64, e: f64) -> bool {
+    let (mut a, mut b) = (lo, hi);
+    let mut x = 0.5 * (lo + hi);
+    for _ in 0..40 {
+        let (v, slope, curv) = g(x);
+        if v.is_nan() || v <= e {
+            return false;
+        }
+        if v - slope.abs() * (b - a) > e {
+            return true;
+        }
+        if slope > 0.0 {
+            b = x;
+        } else {
+            a = x;
+        }
+        let n = x - slope / curv;
+        x = if n > a && n < b { n } else { 0.5 * (a + b) };
+    }
+    false
 }
 
 impl Settle<{ four_dof::N }> for four_dof::Impact<'_> {
@@ -94,28 +182,36 @@ impl Settle<{ four_dof::N }> for four_dof::Impact<'_> {
         if !e.is_finite() {
             return false;
         }
-        // largest relative speeds the kinetic energy allows (Cauchy-Schwarz)
-        let v_w = (2.0 * e * (1.0 / m.ma + 1.0 / m.mr)).sqrt();
-        let v_r = (2.0 * e * (1.0 / m.mr + 1.0 / m.mt)).sqrt();
-        contact_bounded(m.kh, m.dzh, m.fst, m.ch, v_w, e, fwz_lim, keep_contact)
-            && pad_bounded(
-                m.kr,
-                m.dzr,
-                m.fst,
-                m.cr * m.cr_ext.max(1.0),
-                v_r,
-                e,
-                ftr_lim,
-            )
+        let contact = Spring {
+            fst: m.fst,
+            dst: m.dzh,
+            law: Law::Hertz,
+        };
+        let pad = Spring {
+            fst: m.fst,
+            dst: m.dzr,
+            law: Law::Pad,
+        };
+        let c_pad = m.cr * m.cr_ext.max(1.0);
+        spring_damper_bounded(
+            &contact,
+            m.ch,
+            1.0 / m.ma + 1.0 / m.mr,
+            e,
+            fwz_lim,
+            keep_contact,
+        ) && spring_damper_bounded(&pad, c_pad, 1.0 / m.mr + 1.0 / m.mt, e, ftr_lim, false)
     }
 }
 
 /// The 7-DOF model: the same two bounds, with the rail seat's rate w' = z_t' + Σ φ_n q_n'
-/// (the tie modes' masses M_t in the kinetic energy). Its clip limits the pad's pull to
-/// FTRUP, a clamp that is not dissipative by itself; the bound also asks that the pad
-/// stays in compression (excess energy below the pad's divergence at zero deflection)
-/// with its damper's pull below FTRUP, so the clamp stays idle and the energy can only
-/// fall.
+/// (the tie modes' masses M_t in the kinetic energy). Its clip, which holds the pad's
+/// total force at ≥ −FTRUP, dissipates too: the pad's spring force is never below
+/// −FTRUP, so the clip can act only while the pad extends (its damper pulling), and then
+/// the element's dissipation (F_tr − F_r)·ḋ = (−FTRUP − F_r)·ḋ is a product of two
+/// non-positive factors (tested in `seven_dof`); the energy can only fall, the pad in
+/// compression or not. (The bound asked before that the pad stay in compression with
+/// its damper's pull below FTRUP, which held a cell in its post-window 5 % longer.)
 impl Settle<{ seven_dof::N }> for seven_dof::Impact7<'_> {
     fn settled(
         &self,
@@ -131,13 +227,132 @@ impl Settle<{ seven_dof::N }> for seven_dof::Impact7<'_> {
         if !e.is_finite() {
             return false;
         }
-        let v_w = (2.0 * e * (1.0 / m.ma + 1.0 / m.mr)).sqrt();
         let phi2: f64 = m.phi.iter().map(|p| p * p).sum();
-        let v_r = (2.0 * e * (1.0 / m.mr + (1.0 + phi2) / m.mt)).sqrt();
-        let c = m.cr * m.cr_ext.max(1.0);
-        let pad_idle = e < 2.0 / 3.0 * m.fst * m.dzr && c * v_r < 0.99 * m.ftrup;
-        pad_idle
-            && contact_bounded(m.kh, m.dzh, m.fst, m.ch, v_w, e, fwz_lim, keep_contact)
-            && pad_bounded(m.kr, m.dzr, m.fst, c, v_r, e, ftr_lim)
+        let contact = Spring {
+            fst: m.fst,
+            dst: m.dzh,
+            law: Law::Hertz,
+        };
+        let pad = Spring {
+            fst: m.fst,
+            dst: m.dzr,
+            law: Law::Pad,
+        };
+        let c_pad = m.cr * m.cr_ext.max(1.0);
+        spring_damper_bounded(
+            &contact,
+            m.ch,
+            1.0 / m.ma + 1.0 / m.mr,
+            e,
+            fwz_lim,
+            keep_contact,
+        ) && spring_damper_bounded(
+            &pad,
+            c_pad,
+            1.0 / m.mr + (1.0 + phi2) / m.mt,
+            e,
+            ftr_lim,
+            false,
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_minimum_of_a_convex_function_is_decided_on_either_side() {
+        let g = |x: f64| ((x - 2.0) * (x - 2.0) + 1.0, 2.0 * (x - 2.0), 2.0);
+        assert!(convex_min_above(g, 0.0, 5.0, 0.999_999));
+        assert!(!convex_min_above(g, 0.0, 5.0, 1.000_001));
+        // the minimum at an end of the interval
+        assert!(convex_min_above(g, 3.0, 5.0, 1.999_999));
+        assert!(!convex_min_above(g, 3.0, 5.0, 2.000_001));
+    }
+
+    /// The shared-energy test against brute force: the largest force f + c·ḋ over the
+    /// states D(f) + ½μḋ² ≤ e, sampled finely along the boundary of that region.
+    #[test]
+    fn the_spring_and_damper_bound_matches_a_search_over_the_states() {
+        let (fst, inv_mu) = (146_800.0, 1.0 / 1050.0 + 1.0 / 250.0);
+        let mut seen = [0usize; 2];
+        for (law, dst, c) in [
+            (Law::Hertz, 1.1e-4, 61_600.0),
+            (Law::Pad, 4.2e-4, 159_500.0),
+            (Law::Hertz, 1.1e-4, 0.0),
+        ] {
+            let s = Spring { fst, dst, law };
+            for k in 0..60 {
+                let e = 0.02 * 1.18f64.powi(k); // 0.02 J to 380 J
+                let (mut hi, mut lo) = (f64::NEG_INFINITY, f64::INFINITY);
+                let n = 20_000;
+                for i in 0..=n {
+                    let f = 3.0 * fst * i as f64 / n as f64;
+                    let room = e - s.divergence(f).0;
+                    if room < 0.0 {
+                        continue;
+                    }
+                    let v = (2.0 * room * inv_mu).sqrt();
+                    hi = hi.max(f + c * v);
+                    lo = lo.min(f - c * v);
+                }
+                for lim in [1.05, 1.3, 1.8, 2.5].map(|x| x * fst) {
+                    for low in [false, true] {
+                        let got = spring_damper_bounded(&s, c, inv_mu, e, lim, low);
+                        let holds = hi < lim && (!low || lo > 0.0);
+                        let margin =
+                            (lim - hi)
+                                .abs()
+                                .min(if low { lo.abs() } else { f64::INFINITY });
+                        if margin > 1e-3 * fst {
+                            assert_eq!(
+                                got, holds,
+                                "{law:?} c {c} e {e} J lim {lim} low {low}: max {hi}, min {lo}"
+                            );
+                            seen[holds as usize] += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            seen[0] > 50 && seen[1] > 50,
+            "cases decided either way: {seen:?}"
+        );
+    }
+
+    #[test]
+    fn sharing_the_energy_stops_where_the_whole_energy_in_both_did_not() {
+        // the earlier test: D(lim − c·v_max) > e with v_max from the whole energy
+        let (fst, inv_mu, c) = (146_800.0, 1.0 / 1050.0 + 1.0 / 250.0, 61_600.0);
+        let s = Spring {
+            fst,
+            dst: 1.1e-4,
+            law: Law::Hertz,
+        };
+        let lim = 1.6 * fst;
+        let box_test = |e: f64| {
+            let f = lim - c * (2.0 * e * inv_mu).sqrt();
+            f > fst && s.divergence(f).0 > e
+        };
+        let (mut only_shared, mut both) = (0, 0);
+        for k in 0..200 {
+            let e = 0.05 * 1.03f64.powi(k);
+            let shared = spring_damper_bounded(&s, c, inv_mu, e, lim, false);
+            assert!(
+                shared || !box_test(e),
+                "e {e}: the box held, the shared test did not"
+            );
+            if box_test(e) {
+                both += 1;
+            } else if shared {
+                only_shared += 1;
+            }
+        }
+        assert!(
+            both > 0 && only_shared > 0,
+            "box and shared {both}, shared only {only_shared}"
+        );
     }
 }

@@ -11,8 +11,12 @@
 //! account, each rate ≥ 0). With y = 0 the static equilibrium, the excess energy
 //! E − E_static is the sum of each element's Bregman divergence D(δ) = U(δ) − U(δ*) −
 //! F*(δ − δ*) ≥ 0 and of the kinetic energy, so each is at most the excess energy now,
-//! at all later times. A force bound follows from D(δ_lim) > E_excess (the spring part)
-//! plus the damper at the largest relative speed that kinetic energy allows.
+//! at all later times. The kinetic energy of the relative motion of the two bodies an
+//! element joins is at least ½μḋ² (μ their reduced mass), and the element's divergence
+//! and that kinetic energy share the excess energy: D(δ) + ½μḋ² ≤ E_excess bounds the
+//! spring and damper force together (`spring_damper_bounded`; each at the whole excess
+//! energy at once, as before, is a bound too, but up to 8 % of a 4-DOF cell's steps
+//! later).
 
 use super::{run_with, RunSettings, Summary};
 use crate::error::Result;

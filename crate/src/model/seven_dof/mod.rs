@@ -498,3 +498,44 @@ impl ImpactSystem<N> for Impact7<'_> {
         self.model.omega_max
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::options::V_EPS_DEFAULT;
+    use crate::presets;
+
+    /// The early stop's energy bound (`model::settle`) needs every element dissipative:
+    /// the pad with its clip as well, in compression, in tension and where the clip holds.
+    #[test]
+    fn the_pad_and_its_clip_never_add_energy() {
+        let m = SevenDof::new(&presets::freight_on_concrete(), V_EPS_DEFAULT).unwrap();
+        let e = Point {
+            ez: 0.0,
+            ezd: 0.0,
+            kfac: 1.0,
+            kfac_d: 0.0,
+        };
+        let d0 = m.ftrup / m.k_clip;
+        let (mut clipped, mut worst) = (0, f64::INFINITY);
+        for i in 0..=200 {
+            // deflection from 4 clip lengths of tension to 3 static deflections
+            let d = -4.0 * d0 + (3.0 * m.dzr + 4.0 * d0) * i as f64 / 200.0;
+            for j in 0..=40 {
+                let rate = -2.0 + 4.0 * j as f64 / 40.0; // m/s
+                let mut y = [0.0; N];
+                y[4] = m.dzr - d; // rail: d = w − z_r + ΔZ_r with the tie at rest
+                y[NQ + 4] = -rate;
+                let f = m.forces(&y, &e);
+                assert!((f.d - d).abs() < 1e-15 && (f.dd - rate).abs() < 1e-15);
+                assert!(f.ftr >= -m.ftrup && f.fr >= -m.ftrup);
+                if f.ftr == -m.ftrup && f.fr + m.cr * m.cr_ext * rate < -m.ftrup {
+                    clipped += 1;
+                }
+                worst = worst.min((f.ftr - f.fr) * f.dd);
+            }
+        }
+        assert!(worst >= 0.0, "dissipation {worst} W");
+        assert!(clipped > 100, "the clip held in {clipped} states only");
+    }
+}
