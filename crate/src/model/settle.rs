@@ -140,6 +140,50 @@ fn spring_damper_bounded(s: &Spring, c: f64, inv_mu: f64, e: f64, lim: f64, low:
         })
 }
 
+/// The two bounds of a lumped model: its Hertz contact (static approach `dzh` m under
+/// `fst` N, damping `ch` N·s/m, 1/μ of wheelset and rail `inv_mu_contact` 1/kg) and its
+/// rail/tie pad (static deflection `dzr` m, damping at most `c_pad`, 1/μ of the rail and
+/// what the pad's other side moves with `inv_mu_pad`).
+struct LumpedBounds {
+    fst: f64,
+    dzh: f64,
+    ch: f64,
+    inv_mu_contact: f64,
+    dzr: f64,
+    c_pad: f64,
+    inv_mu_pad: f64,
+}
+
+impl LumpedBounds {
+    /// Whether with the excess energy `excess` (J, taken with [`ENERGY_MARGIN`]) the
+    /// wheel/rail force stays below `fwz_lim`, the rail/tie force below `ftr_lim` (N)
+    /// and, when `keep_contact`, the contact closed.
+    fn bounded(&self, excess: f64, fwz_lim: f64, ftr_lim: f64, keep_contact: bool) -> bool {
+        let e = (excess * ENERGY_MARGIN).max(0.0);
+        if !e.is_finite() {
+            return false;
+        }
+        let contact = Spring {
+            fst: self.fst,
+            dst: self.dzh,
+            law: Law::Hertz,
+        };
+        let pad = Spring {
+            fst: self.fst,
+            dst: self.dzr,
+            law: Law::Pad,
+        };
+        spring_damper_bounded(
+            &contact,
+            self.ch,
+            self.inv_mu_contact,
+            e,
+            fwz_lim,
+            keep_contact,
+        ) && spring_damper_bounded(&pad, self.c_pad, self.inv_mu_pad, e, ftr_lim, false)
+    }
+}
+
 /// Whether the convex g (its value, slope and curvature at a point) stays above `e` on
 /// [lo, hi]: the minimum is bracketed by the slope's sign, approached by Newton steps
 /// inside the bracket (a bisection where one leaves it), and bounded below by a point's
@@ -178,29 +222,17 @@ impl Settle<{ four_dof::N }> for four_dof::Impact<'_> {
         keep_contact: bool,
     ) -> bool {
         let m = self.model;
-        let e = ((self.energy(t, y) - e_static) * ENERGY_MARGIN).max(0.0);
-        if !e.is_finite() {
-            return false;
+        let excess = self.energy(t, y) - e_static;
+        LumpedBounds {
+            fst: m.fst,
+            dzh: m.dzh,
+            ch: m.ch,
+            inv_mu_contact: 1.0 / m.ma + 1.0 / m.mr,
+            dzr: m.dzr,
+            c_pad: m.cr * m.cr_ext.max(1.0),
+            inv_mu_pad: 1.0 / m.mr + 1.0 / m.mt,
         }
-        let contact = Spring {
-            fst: m.fst,
-            dst: m.dzh,
-            law: Law::Hertz,
-        };
-        let pad = Spring {
-            fst: m.fst,
-            dst: m.dzr,
-            law: Law::Pad,
-        };
-        let c_pad = m.cr * m.cr_ext.max(1.0);
-        spring_damper_bounded(
-            &contact,
-            m.ch,
-            1.0 / m.ma + 1.0 / m.mr,
-            e,
-            fwz_lim,
-            keep_contact,
-        ) && spring_damper_bounded(&pad, c_pad, 1.0 / m.mr + 1.0 / m.mt, e, ftr_lim, false)
+        .bounded(excess, fwz_lim, ftr_lim, keep_contact)
     }
 }
 
@@ -223,37 +255,18 @@ impl Settle<{ seven_dof::N }> for seven_dof::Impact7<'_> {
         keep_contact: bool,
     ) -> bool {
         let m = self.model;
-        let e = ((self.energy(t, y) - e_static) * ENERGY_MARGIN).max(0.0);
-        if !e.is_finite() {
-            return false;
-        }
+        let excess = self.energy(t, y) - e_static;
         let phi2: f64 = m.phi.iter().map(|p| p * p).sum();
-        let contact = Spring {
+        LumpedBounds {
             fst: m.fst,
-            dst: m.dzh,
-            law: Law::Hertz,
-        };
-        let pad = Spring {
-            fst: m.fst,
-            dst: m.dzr,
-            law: Law::Pad,
-        };
-        let c_pad = m.cr * m.cr_ext.max(1.0);
-        spring_damper_bounded(
-            &contact,
-            m.ch,
-            1.0 / m.ma + 1.0 / m.mr,
-            e,
-            fwz_lim,
-            keep_contact,
-        ) && spring_damper_bounded(
-            &pad,
-            c_pad,
-            1.0 / m.mr + (1.0 + phi2) / m.mt,
-            e,
-            ftr_lim,
-            false,
-        )
+            dzh: m.dzh,
+            ch: m.ch,
+            inv_mu_contact: 1.0 / m.ma + 1.0 / m.mr,
+            dzr: m.dzr,
+            c_pad: m.cr * m.cr_ext.max(1.0),
+            inv_mu_pad: 1.0 / m.mr + (1.0 + phi2) / m.mt,
+        }
+        .bounded(excess, fwz_lim, ftr_lim, keep_contact)
     }
 }
 
