@@ -103,17 +103,18 @@ fn spring_damper_bounded(s: &Spring, c: f64, inv_mu: f64, e: f64, lim: f64, low:
         return false; // the spring alone could reach lim
     }
     let v = (2.0 * e * inv_mu).sqrt();
-    let k2 = c * c * inv_mu;
+    // κ = μ/(2c²); none without a damper (or without relative motion), where the
+    // speed's bound is exact
+    let kappa = (c * c * inv_mu > 0.0).then(|| 0.5 / (c * c * inv_mu));
     let upper = {
         let f = lim - c * v;
         (f > s.fst && s.divergence(f).0 > e)
-            || (k2 > 0.0 && {
-                let kappa = 0.5 / k2;
+            || kappa.is_some_and(|k| {
                 convex_min_above(
                     |f| {
                         let (g, g1, g2) = s.divergence(f);
                         let r = lim - f;
-                        (g + kappa * r * r, g1 - 2.0 * kappa * r, g2 + 2.0 * kappa)
+                        (g + k * r * r, g1 - 2.0 * k * r, g2 + 2.0 * k)
                     },
                     s.fst,
                     lim,
@@ -126,12 +127,11 @@ fn spring_damper_bounded(s: &Spring, c: f64, inv_mu: f64, e: f64, lim: f64, low:
     }
     let f = c * v;
     (f < s.fst && s.divergence(f).0 > e)
-        || (k2 > 0.0 && {
-            let kappa = 0.5 / k2;
+        || kappa.is_some_and(|k| {
             convex_min_above(
                 |f| {
                     let (g, g1, g2) = s.divergence(f);
-                    (g + kappa * f * f, g1 + 2.0 * kappa * f, g2 + 2.0 * kappa)
+                    (g + k * f * f, g1 + 2.0 * k * f, g2 + 2.0 * k)
                 },
                 0.0,
                 s.fst,
