@@ -32,6 +32,7 @@ Idempotence is not needed: build-web.sh always stamps a fresh copy of the site.
 import argparse
 import hashlib
 import json
+import posixpath
 import re
 import sys
 from pathlib import Path
@@ -74,6 +75,10 @@ def precached(rel: str) -> bool:
     return not (len(parts) == 2 and parts[0] == "pkg" and not parts[1].endswith("-loader.js"))
 
 
+def sha256(root: Path, rel: str) -> str:
+    return hashlib.sha256((root / rel).read_bytes()).hexdigest()
+
+
 def build_id(root: Path, files: list[str]) -> str:
     h = hashlib.sha256()
     for rel in files:
@@ -88,22 +93,17 @@ def stamp(root: Path, page: str, sw: str, single: str) -> dict:
     exclude = {sw, MANIFEST, single}
     files = site_files(root, exclude)
     build = build_id(root, files)
-    def sha(rel: str) -> str:
-        return hashlib.sha256((root / rel).read_bytes()).hexdigest()
-
     for rel in files:
         p = root / rel
         if rel.endswith(".js"):
             text = p.read_text(encoding="utf-8")
             if rel.endswith("-loader.js"):
                 # pkg/<name>-loader.js -> pkg/no-modules/<name>_bg.wasm, <name>_fast_bg.wasm
-                base = rel[: -len("-loader.js")]
-                pkg, name = base.rsplit("/", 1) if "/" in base else ("", base)
-                nm = f"{pkg}/no-modules/" if pkg else "no-modules/"
-                for mark, wasm in (("__RAILIMPACT_WASM_SHA256__", f"{nm}{name}_bg.wasm"),
-                                   ("__RAILIMPACT_FAST_SHA256__", f"{nm}{name}_fast_bg.wasm")):
+                stem = posixpath.join(posixpath.dirname(rel), "no-modules", posixpath.basename(rel)[: -len("-loader.js")])
+                for mark, wasm in (("__RAILIMPACT_WASM_SHA256__", stem + "_bg.wasm"),
+                                   ("__RAILIMPACT_FAST_SHA256__", stem + "_fast_bg.wasm")):
                     if wasm in files:
-                        text = text.replace(mark, sha(wasm))
+                        text = text.replace(mark, sha256(root, wasm))
             text = text.replace("__RAILIMPACT_BUILD__", build)
             p.write_text(text + stamp_line(build), encoding="utf-8")
         elif rel.endswith(".css"):
@@ -114,7 +114,7 @@ def stamp(root: Path, page: str, sw: str, single: str) -> dict:
                 raise SystemExit(f"stamp_build: {rel} has no </head>")
             meta = f'<meta name="railimpact-build" content="{build}">\n' + script_preloads(text)
             p.write_text(text.replace("</head>", meta + "</head>", 1), encoding="utf-8")
-    hashes = {rel: hashlib.sha256((root / rel).read_bytes()).hexdigest() for rel in files if precached(rel)}
+    hashes = {rel: sha256(root, rel) for rel in files if precached(rel)}
     manifest = {"build": build, "files": hashes}
     (root / MANIFEST).write_text(json.dumps(manifest, indent=1, sort_keys=True) + "\n", encoding="utf-8")
     swp = root / sw
