@@ -2,11 +2,12 @@
 # Builds the web page: wasm, wasm-bindgen glue, wasm-opt, dist/ and the single-file
 # build. Every setting comes from wasm-pack.toml (read by scripts/webcfg.py):
 #   1. cargo build -p <package> --lib --target wasm32-unknown-unknown --profile <profile>
+#      [--features <features>]
 #   2. wasm-bindgen --target web        -> <out_dir>/
 #      wasm-bindgen --target no-modules -> <out_dir>/no-modules/
 #      scripts/web/loader.js            -> <out_dir>/<out_name>-loader.js
 #   3. node_modules/.bin/wasm-opt <args> on each *_bg.wasm (if [wasm-opt] enabled)
-#   3b. [fast] (if enabled): the same crate with the fast profile, wasm-bindgen
+#   3b. [fast] (if enabled): the same crate with the fast profile and features, wasm-bindgen
 #      --target no-modules (its glue must be the small module's, byte for byte), then
 #      wasm-opt <fast args> -> <out_dir>/no-modules/<out_name>_fast_bg.wasm
 #   4. scripts/gen_presets.py: www/js/presets.js from examples/*.json; then
@@ -45,9 +46,16 @@ for d in "$CFG_OUT_DIR" "$CFG_DIST_DIR"; do
   [[ -z "$(git ls-files -- "$d" | head -n 1)" ]] || die "$d holds files tracked by git; it must be build output only"
 done
 
+# cargo build of the lib for wasm32 with profile $1 and the comma-separated features $2
+build_wasm() {
+  local features=()
+  [[ -z "$2" ]] || features=(--features "$2")
+  say "cargo build -p $CFG_PACKAGE --lib --target wasm32-unknown-unknown --profile $1 ${features[*]}"
+  cargo build -p "$CFG_PACKAGE" --lib --target wasm32-unknown-unknown --profile "$1" "${features[@]}"
+}
+
 t0=$SECONDS
-say "cargo build -p $CFG_PACKAGE --lib --target wasm32-unknown-unknown --profile $CFG_PROFILE"
-cargo build -p "$CFG_PACKAGE" --lib --target wasm32-unknown-unknown --profile "$CFG_PROFILE"
+build_wasm "$CFG_PROFILE" "$CFG_FEATURES"
 target_dir="$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')"
 raw="$target_dir/wasm32-unknown-unknown/$CFG_PROFILE/$CFG_ARTIFACT"
 [[ -f "$raw" ]] || die "cargo produced no $raw"
@@ -93,8 +101,7 @@ for f in "${bg_files[@]}"; do
 done
 
 if (( CFG_FAST_ENABLED )); then
-  say "cargo build -p $CFG_PACKAGE --lib --target wasm32-unknown-unknown --profile $CFG_FAST_PROFILE"
-  cargo build -p "$CFG_PACKAGE" --lib --target wasm32-unknown-unknown --profile "$CFG_FAST_PROFILE"
+  build_wasm "$CFG_FAST_PROFILE" "$CFG_FAST_FEATURES"
   raw_fast="$target_dir/wasm32-unknown-unknown/$CFG_FAST_PROFILE/$CFG_ARTIFACT"
   [[ -f "$raw_fast" ]] || die "cargo produced no $raw_fast"
   fast_tmp="$(mktemp -d)"

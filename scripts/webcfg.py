@@ -26,9 +26,10 @@ SCHEMA = {
         "out_dir": str,
         "out_name": str,
         "targets": list,
+        "features": list,
     },
     "wasm-opt": {"enabled": bool, "args": list},
-    "fast": {"enabled": bool, "profile": str, "wasm_opt_args": list},
+    "fast": {"enabled": bool, "profile": str, "wasm_opt_args": list, "features": list},
     "dist": {"dir": str, "page": str, "single_file": str},
 }
 
@@ -103,7 +104,7 @@ def check(cfg: dict) -> None:
     targets = cfg["build.targets"]
     if not targets or any(t not in KNOWN_TARGETS for t in targets) or len(set(targets)) != len(targets):
         raise ConfigError(f"build.targets must be distinct values among {KNOWN_TARGETS}, got {targets}")
-    for key in ("wasm-opt.args", "fast.wasm_opt_args"):
+    for key in ("wasm-opt.args", "fast.wasm_opt_args", "build.features", "fast.features"):
         if not all(isinstance(a, str) for a in cfg[key]):
             raise ConfigError(f"{key} must be a list of strings")
     if cfg["fast.enabled"] and "no-modules" not in cfg["build.targets"]:
@@ -115,9 +116,15 @@ def check(cfg: dict) -> None:
         raise ConfigError(f"build.out_name = {name!r} must be a plain file name")
     manifest = ROOT / crate / "Cargo.toml"
     try:
-        pkg = tomllib.loads(manifest.read_text(encoding="utf-8"))["package"]["name"]
+        parsed = tomllib.loads(manifest.read_text(encoding="utf-8"))
+        pkg = parsed["package"]["name"]
     except (OSError, KeyError, tomllib.TOMLDecodeError) as e:
         raise ConfigError(f"build.crate: cannot read the package name from {manifest}: {e}") from e
+    declared = parsed.get("features", {})
+    for key in ("build.features", "fast.features"):
+        unknown = [f for f in cfg[key] if f not in declared or f == "default"]
+        if unknown:
+            raise ConfigError(f"{key}: {unknown} not among the features of {manifest}: {sorted(declared)}")
     cfg["build.package"] = pkg
     # cargo names the artifact after the lib target, which defaults to the package name
     cfg["build.artifact"] = pkg.replace("-", "_") + ".wasm"
@@ -134,6 +141,8 @@ def shell_assignments(cfg: dict) -> str:
         f"CFG_OUT_DIR={q(cfg['build.out_dir'])}",
         f"CFG_OUT_NAME={q(cfg['build.out_name'])}",
         "CFG_TARGETS=(" + " ".join(q(t) for t in cfg["build.targets"]) + ")",
+        f"CFG_FEATURES={q(','.join(cfg['build.features']))}",
+        f"CFG_FAST_FEATURES={q(','.join(cfg['fast.features']))}",
         f"CFG_WASM_OPT_ENABLED={1 if cfg['wasm-opt.enabled'] else 0}",
         "CFG_WASM_OPT_ARGS=(" + " ".join(q(a) for a in cfg["wasm-opt.args"]) + ")",
         f"CFG_FAST_ENABLED={1 if cfg['fast.enabled'] else 0}",

@@ -40,7 +40,7 @@ impl Model {
         let progress = &mut |f: f64| crate::budget::within() && progress(f);
         crate::budget::explain(match self {
             Model::Four(m) => sim::run(
-                &four_dof::Impact { model: m, exc },
+                &four_dof::Impact::new(m, exc),
                 exc,
                 t_end_s,
                 gap_s,
@@ -48,7 +48,7 @@ impl Model {
                 progress,
             ),
             Model::Seven(m) => sim::run(
-                &seven_dof::Impact7 { model: m, exc },
+                &seven_dof::Impact7::new(m, exc),
                 exc,
                 t_end_s,
                 gap_s,

@@ -158,7 +158,7 @@ fn to_summary(r: &BeamRun, fst: f64, t_end_s: f64, gap_s: Option<f64>) -> Summar
                 t_min_after_s: t_min_after,
             }
         }),
-        energy: Energy {
+        energy: Some(Energy {
             vehicle_j: e.vehicle_j,
             contact_j: e.contact_j,
             pad_j: e.pad_j,
@@ -166,7 +166,7 @@ fn to_summary(r: &BeamRun, fst: f64, t_end_s: f64, gap_s: Option<f64>) -> Summar
             rail_j: e.rail_j,
             work_j: e.work_j,
             stored_change_j: e.stored_change_j,
-        },
+        }),
         stats: Stats {
             accepted: r.steps,
             rejected: 0,

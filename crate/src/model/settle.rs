@@ -211,11 +211,11 @@ fn convex_min_above(g: impl Fn(f64) -> (f64, f64, f64), lo: f64, hi: f64, e: f64
     false
 }
 
-impl Settle<{ four_dof::N }> for four_dof::Impact<'_> {
+impl<const K: usize> Settle<K> for four_dof::Impact<'_, K> {
     fn settled(
         &self,
         t: f64,
-        y: &[f64; four_dof::N],
+        y: &[f64; K],
         e_static: f64,
         fwz_lim: f64,
         ftr_lim: f64,
@@ -244,11 +244,11 @@ impl Settle<{ four_dof::N }> for four_dof::Impact<'_> {
 /// non-positive factors (tested in `seven_dof`); the energy can only fall, the pad in
 /// compression or not. (The bound asked before that the pad stay in compression with
 /// its damper's pull below FTRUP, which held a cell in its post-window 5 % longer.)
-impl Settle<{ seven_dof::N }> for seven_dof::Impact7<'_> {
+impl<const K: usize> Settle<K> for seven_dof::Impact7<'_, K> {
     fn settled(
         &self,
         t: f64,
-        y: &[f64; seven_dof::N],
+        y: &[f64; K],
         e_static: f64,
         fwz_lim: f64,
         ftr_lim: f64,

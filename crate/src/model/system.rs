@@ -5,11 +5,14 @@
 use crate::model::excitation::{Excitation, Point};
 use crate::solver::{LastStages, Ode};
 
-/// What the run needs from an impact model beyond its equations of motion. The last
-/// five states of every model are the quadratures [vehicle, contact, pad, foundation
-/// dissipation, excitation work] (J). At each step's end the model reports its
-/// [`Sample`] (`Ode::End`), computed with the step's last stage.
+/// What the run needs from an impact model beyond its equations of motion. With its
+/// energy account ([`ImpactSystem::ENERGY_ACCOUNT`]) the last five states of a model are
+/// the quadratures [vehicle, contact, pad, foundation dissipation, excitation work] (J);
+/// without it (a run of peaks only) the state is the motion alone. At each step's end
+/// the model reports its [`Sample`] (`Ode::End`), computed with the step's last stage.
 pub trait ImpactSystem<const N: usize>: Ode<N, End = Sample> {
+    /// Whether the state ends with the five energy quadratures.
+    const ENERGY_ACCOUNT: bool;
     /// Forces and displacements at (t, y): the model's step-end report, on its own.
     fn sample(&self, t: f64, y: &[f64; N]) -> Sample {
         self.end(t, y)

@@ -139,7 +139,10 @@ pub(super) fn summary_scalars(out: &mut Output, s: &Summary, fst: f64) {
 }
 
 pub(super) fn energy_out(out: &mut Output, s: &Summary, sc: &ImpactScenario) {
-    let e = &s.energy;
+    // every run of a scenario keeps its energy account (only a sweep's cells do not)
+    let Some(e) = s.energy.as_ref() else {
+        return;
+    };
     let total = e.dissipated_j();
     let v = sc.exc.speed_m_s;
     let circ = std::f64::consts::TAU * sc.rwhl;

@@ -146,7 +146,9 @@ pub struct Summary {
     /// the static load, s.
     pub pulse_s: f64,
     pub joint: Option<JointPeaks>,
-    pub energy: Energy,
+    /// The energy account; `None` for a run of peaks only (a model without its energy
+    /// quadratures, [`ImpactSystem::ENERGY_ACCOUNT`]).
+    pub energy: Option<Energy>,
     pub stats: Stats,
     pub t_end_s: f64,
 }
@@ -241,9 +243,9 @@ fn stable_settings<const N: usize, S: ImpactSystem<N>>(sys: &S, rs: &RunSettings
 }
 
 /// What the observer saw, as the run's summary and history: peaks, zero-load intervals
-/// (one still open at the end closes there), the pulse width, the joint peaks and the
-/// energy account from the quadratures (the last five states) and the start energy
-/// `e0` (J).
+/// (one still open at the end closes there), the pulse width, the joint peaks and, for a
+/// model with its energy account, that account from the quadratures (the last five
+/// states) and the start energy `e0` (J).
 fn summarise<const N: usize, S: ImpactSystem<N>>(
     sys: &S,
     obs: StepObserver<'_, N, S>,
@@ -257,7 +259,7 @@ fn summarise<const N: usize, S: ImpactSystem<N>>(
         contact.zero_load.push((t0, stats.t_end));
     }
     let y_end = obs.y_end;
-    let energy = Energy {
+    let energy = S::ENERGY_ACCOUNT.then(|| Energy {
         vehicle_j: y_end[N - 5],
         contact_j: y_end[N - 4],
         pad_j: y_end[N - 3],
@@ -265,7 +267,7 @@ fn summarise<const N: usize, S: ImpactSystem<N>>(
         rail_j: 0.0,
         work_j: y_end[N - 1],
         stored_change_j: sys.energy(stats.t_end, &y_end) - e0,
-    };
+    });
     let rec = obs.recorder;
     let pk = obs.peaks;
     let pulse_s = pulse_width(

@@ -353,8 +353,8 @@ pub fn flat_grid_with(
 }
 
 /// [`flat_impact`] stopped once settled (4-DOF and 7-DOF; the beam runs to the end): its peaks
-/// and zero-load intervals' presence are the full run's, its end time and energy account
-/// are not.
+/// and zero-load intervals' presence are the full run's, its end time is not; it keeps no
+/// energy account (`None`; with the "compact" feature, that of the shortened run).
 pub fn flat_impact_settling(
     model: &Model,
     flat: &FlatSpec,
@@ -363,20 +363,22 @@ pub fn flat_impact_settling(
     rs: &RunSettings,
 ) -> Result<Summary> {
     match model {
+        // the motion alone: the same peaks as with the energy account, 14-15 % fewer
+        // instructions; the "compact" build (crate/Cargo.toml) keeps one runner a model
         Model::Four(m) => {
             let exc = flat.excitation(speed_m_s);
-            let sys = four_dof::Impact {
-                model: m,
-                exc: &exc,
-            };
+            #[cfg(not(feature = "compact"))]
+            let sys = four_dof::Impact::mechanical(m, &exc);
+            #[cfg(feature = "compact")]
+            let sys = four_dof::Impact::new(m, &exc);
             settling_run(&sys, &exc, flat, speed_m_s, post_s, rs)
         }
         Model::Seven(m) => {
             let exc = flat.excitation(speed_m_s);
-            let sys = seven_dof::Impact7 {
-                model: m,
-                exc: &exc,
-            };
+            #[cfg(not(feature = "compact"))]
+            let sys = seven_dof::Impact7::mechanical(m, &exc);
+            #[cfg(feature = "compact")]
+            let sys = seven_dof::Impact7::new(m, &exc);
             settling_run(&sys, &exc, flat, speed_m_s, post_s, rs)
         }
         Model::Beam(_) => flat_impact(model, flat, speed_m_s, post_s, rs),

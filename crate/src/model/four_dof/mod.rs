@@ -5,7 +5,8 @@
 //!
 //! State: `[zc, za, zr, zt, vc, va, vr, vt, E_susp, E_contact, E_pad, E_ballast, W_exc]`
 //! (m, m/s, J). The last five are quadratures of dissipated energy and of the work done
-//! by the excitation (Section 5.1), kept out of the error norm.
+//! by the excitation (Section 5.1), kept out of the error norm. A run of peaks only (a
+//! sweep's cell) integrates the first [`N_MECH`] states alone ([`Impact::mechanical`]).
 
 mod modes;
 mod table;
@@ -21,6 +22,15 @@ use crate::model::system::{ImpactSystem, Lumped, Sample};
 
 /// Number of states.
 pub const N: usize = 13;
+/// The mechanical states (displacements and velocities), ahead of the quadratures.
+pub const N_MECH: usize = 8;
+
+/// The mechanical states of a state of `K` ≥ [`N_MECH`] states (checked at compile time).
+#[inline]
+fn mechanical<const K: usize>(y: &[f64; K]) -> [f64; N_MECH] {
+    const { assert!(K >= N_MECH) };
+    std::array::from_fn(|i| y[i])
+}
 
 /// Model constants, SI, validated at construction.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -203,10 +213,10 @@ impl FourDof {
         springs::series(&[self.k_pad(), self.kt])
     }
 
-    /// The forces at (t, y) for excitation point `e`.
+    /// The forces at (t, y) for excitation point `e`, from the mechanical states of `y`.
     #[inline]
-    pub fn forces(&self, y: &[f64; N], e: &Point) -> Forces {
-        let [zc, za, zr, zt, vc, va, vr, vt, ..] = *y;
+    pub fn forces<const K: usize>(&self, y: &[f64; K], e: &Point) -> Forces {
+        let [zc, za, zr, zt, vc, va, vr, vt] = mechanical(y);
         // row 5: suspension, Coulomb snubbing regularised
         let s = self.rc * za - self.rho * zc;
         let sd = self.rc * va - self.rho * vc;
@@ -264,8 +274,8 @@ impl FourDof {
     /// Mechanical energy of the model (J): kinetic energy with the body's
     /// energy-consistent mass ρ·M_c/4 (the body row reads M_c/4 · z̈_c = F_kz while the
     /// spring acts through ρ), spring energies and the static-load potential F_st·z_a.
-    pub fn energy(&self, y: &[f64; N], e: &Point) -> f64 {
-        let [zc, za, zr, zt, vc, va, vr, vt, ..] = *y;
+    pub fn energy<const K: usize>(&self, y: &[f64; K], e: &Point) -> f64 {
+        let [zc, za, zr, zt, vc, va, vr, vt] = mechanical(y);
         let ke = 0.5 * (self.rho * self.mc / 4.0) * vc * vc
             + 0.5 * self.ma * va * va
             + 0.5 * self.mr * vr * vr
@@ -320,13 +330,32 @@ pub struct Forces {
     pub ftt: f64,
 }
 
-/// The model under an excitation: the ODE the solver integrates.
-pub struct Impact<'a> {
+/// The model under an excitation: the ODE the solver integrates, of `K` states: all
+/// [`N`] ([`Impact::new`]: the energy account of Section 5.1 with the motion) or the
+/// [`N_MECH`] mechanical ones ([`Impact::mechanical`]: a run of peaks only, such as a
+/// sweep's cell, where the five quadratures were more than a third of each step's
+/// arithmetic). The quadratures never feed back and stay out of the error norm, so both
+/// give the same motion, forces and steps to the bit.
+pub struct Impact<'a, const K: usize = N> {
     pub model: &'a FourDof,
     pub exc: &'a Excitation,
 }
 
-impl Lumped<N> for Impact<'_> {
+impl<'a> Impact<'a> {
+    /// The model with its energy account.
+    pub fn new(model: &'a FourDof, exc: &'a Excitation) -> Self {
+        Impact { model, exc }
+    }
+}
+
+impl<'a> Impact<'a, N_MECH> {
+    /// The model's motion alone, without its energy account.
+    pub fn mechanical(model: &'a FourDof, exc: &'a Excitation) -> Self {
+        Impact { model, exc }
+    }
+}
+
+impl<const K: usize> Lumped<K> for Impact<'_, K> {
     type Forces = Forces;
 
     fn excitation(&self) -> &Excitation {
@@ -334,40 +363,45 @@ impl Lumped<N> for Impact<'_> {
     }
 
     #[inline]
-    fn forces(&self, y: &[f64; N], e: &Point) -> Forces {
+    fn forces(&self, y: &[f64; K], e: &Point) -> Forces {
         self.model.forces(y, e)
     }
 
-    /// Table 4-1's equations of motion and the energy quadratures of Section 5.1 at state
-    /// `y` with the excitation `e` and the forces `f` there.
+    /// Table 4-1's equations of motion and, with all [`N`] states, the energy quadratures
+    /// of Section 5.1 at state `y` with the excitation `e` and the forces `f` there.
     #[inline]
-    fn derivative(&self, y: &[f64; N], e: &Point, f: &Forces) -> [f64; N] {
+    fn derivative(&self, y: &[f64; K], e: &Point, f: &Forces) -> [f64; K] {
+        const { assert!(K == N || K == N_MECH) };
         let m = self.model;
         let ac = 4.0 * f.fkz / m.mc;
         let aa = (f.fwz - m.fst - m.rc * f.fkz) / m.ma;
         let ar = (f.ftr - f.fwz) / m.mr;
         let at = (f.ftt - f.ftr) / m.mt;
-        // dissipation: (actual force − spring force) × closing rate, ≥ 0 for every element
-        let d_susp = f.snub * f.sd;
-        let d_contact = (f.fwz - f.fh) * f.dzwd;
-        let d_pad = (f.ftr - f.fr) * f.dztrd;
-        let d_ballast = m.ct * y[7] * y[7];
-        // work of the excitation: contact force on the moving geometry, plus the energy a
-        // time-varying joint stiffness puts into the rail/tie spring (∂U/∂t)
-        let dur_dt = if f.dztr > 0.0 {
-            f.kj * (m.kr * e.kfac_d) * f.dztr.powi(3) / 6.0
-        } else {
-            0.0
-        };
-        let w_exc = f.fwz * e.ezd + dur_dt;
-        [
-            y[4], y[5], y[6], y[7], ac, aa, ar, at, d_susp, d_contact, d_pad, d_ballast, w_exc,
-        ]
+        let mut d = [0.0; K];
+        d[..N_MECH].copy_from_slice(&[y[4], y[5], y[6], y[7], ac, aa, ar, at]);
+        if K == N {
+            // dissipation: (actual force − spring force) × closing rate, ≥ 0 for every
+            // element
+            let d_susp = f.snub * f.sd;
+            let d_contact = (f.fwz - f.fh) * f.dzwd;
+            let d_pad = (f.ftr - f.fr) * f.dztrd;
+            let d_ballast = m.ct * y[7] * y[7];
+            // work of the excitation: contact force on the moving geometry, plus the
+            // energy a time-varying joint stiffness puts into the rail/tie spring (∂U/∂t)
+            let dur_dt = if f.dztr > 0.0 {
+                f.kj * (m.kr * e.kfac_d) * f.dztr.powi(3) / 6.0
+            } else {
+                0.0
+            };
+            let w_exc = f.fwz * e.ezd + dur_dt;
+            d[N_MECH..].copy_from_slice(&[d_susp, d_contact, d_pad, d_ballast, w_exc]);
+        }
+        d
     }
 
     /// What a run reports at state `y` with the excitation `e` and the forces `f` there.
     #[inline]
-    fn sample_of(&self, y: &[f64; N], e: &Point, f: &Forces) -> Sample {
+    fn sample_of(&self, y: &[f64; K], e: &Point, f: &Forces) -> Sample {
         Sample {
             wheel_rail_n: f.fwz,
             rail_tie_n: f.ftr,
@@ -386,16 +420,17 @@ impl Lumped<N> for Impact<'_> {
         out[1] = f.ftr_raw;
     }
 
-    fn scales(&self) -> [f64; N] {
+    fn scales(&self) -> [f64; K] {
         let m = self.model;
         let p = m.dzh;
         let w = (m.k_contact() * (1.0 / m.ma + 1.0 / m.mr)).sqrt();
         let v = p * w;
-        [p, p, p, p, v, v, v, v, 1.0, 1.0, 1.0, 1.0, 1.0]
+        let all = [p, p, p, p, v, v, v, v, 1.0, 1.0, 1.0, 1.0, 1.0];
+        std::array::from_fn(|i| all[i])
     }
 
     fn error_controlled(&self) -> usize {
-        8
+        N_MECH
     }
 
     fn event_count(&self) -> usize {
@@ -403,8 +438,9 @@ impl Lumped<N> for Impact<'_> {
     }
 }
 
-impl ImpactSystem<N> for Impact<'_> {
-    fn energy(&self, t: f64, y: &[f64; N]) -> f64 {
+impl<const K: usize> ImpactSystem<K> for Impact<'_, K> {
+    const ENERGY_ACCOUNT: bool = K == N;
+    fn energy(&self, t: f64, y: &[f64; K]) -> f64 {
         self.model.energy(y, &self.exc.at(t))
     }
     fn static_load(&self) -> f64 {
@@ -433,10 +469,7 @@ mod tests {
                 speed_m_s: 20.0,
                 sources: vec![],
             };
-            let sys = Impact {
-                model: &m,
-                exc: &exc,
-            };
+            let sys = Impact::new(&m, &exc);
             let d = sys.rhs(0.0, &[0.0; N]);
             for (i, a) in d.iter().take(8).enumerate() {
                 // accelerations relative to g: round-off only

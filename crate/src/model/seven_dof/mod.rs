@@ -5,7 +5,8 @@
 //! moves as w = z_t + Σ φ_n(L_o) q_n, Eqs 25-26 with φ(L_t − L_o) terms dropped).
 //!
 //! State: `[zc, zs, θs, za, zr, zt, zb, q1..q4, velocities (11), E_vehicle, E_contact,
-//! E_pad, E_foundation, W_exc]` (m, rad, m/s, rad/s, J).
+//! E_pad, E_foundation, W_exc]` (m, rad, m/s, rad/s, J); a run of peaks only integrates
+//! the first [`N_MECH`] (the motion, [`Impact7::mechanical`]).
 
 mod modes;
 mod table;
@@ -23,6 +24,8 @@ use crate::model::system::{ImpactSystem, Lumped, Sample};
 pub const NQ: usize = 11;
 /// States.
 pub const N: usize = 2 * NQ + 5;
+/// The mechanical states (positions and velocities), ahead of the quadratures.
+pub const N_MECH: usize = 2 * NQ;
 
 /// Model constants of the 7-DOF model, SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -239,7 +242,8 @@ impl SevenDof {
     /// dropped as the report does after Eq 28); the contact is the Hertz spring of the
     /// 4-DOF model (Table 4-1 rows 7-9), the pad stiffens as (½K_r·d)² in compression.
     #[inline]
-    fn forces(&self, y: &[f64; N], e: &Point) -> Forces7 {
+    fn forces<const K: usize>(&self, y: &[f64; K], e: &Point) -> Forces7 {
+        const { assert!(K >= N_MECH) };
         let q = &y[..NQ];
         let v = &y[NQ..2 * NQ];
         let (zc, zs, th, za, zr, zt, zb) = (q[0], q[1], q[2], q[3], q[4], q[5], q[6]);
@@ -312,7 +316,7 @@ impl SevenDof {
     /// Mechanical energy (J) of the state: the kinetic energy T and potential V of the
     /// Lagrange equation (Eq 17), with each tie mode's strain energy ½ω_n²M_t q_n²
     /// (Eq 19 integrated with Eq 24c and Eq 27).
-    pub fn energy(&self, y: &[f64; N], e: &Point) -> f64 {
+    pub fn energy<const K: usize>(&self, y: &[f64; K], e: &Point) -> f64 {
         let f = self.forces(y, e);
         let q = &y[..NQ];
         let v = &y[NQ..2 * NQ];
@@ -371,13 +375,30 @@ pub struct Forces7 {
     wd: f64,
 }
 
-/// The 7-DOF model under an excitation.
-pub struct Impact7<'a> {
+/// The 7-DOF model under an excitation, of `K` states: all [`N`] ([`Impact7::new`]: with
+/// the energy account) or the [`N_MECH`] of the motion ([`Impact7::mechanical`]: peaks
+/// only; the same motion, forces and steps to the bit, the quadratures never feeding
+/// back nor entering the error norm).
+pub struct Impact7<'a, const K: usize = N> {
     pub model: &'a SevenDof,
     pub exc: &'a Excitation,
 }
 
-impl Lumped<N> for Impact7<'_> {
+impl<'a> Impact7<'a> {
+    /// The model with its energy account.
+    pub fn new(model: &'a SevenDof, exc: &'a Excitation) -> Self {
+        Impact7 { model, exc }
+    }
+}
+
+impl<'a> Impact7<'a, N_MECH> {
+    /// The model's motion alone, without its energy account.
+    pub fn mechanical(model: &'a SevenDof, exc: &'a Excitation) -> Self {
+        Impact7 { model, exc }
+    }
+}
+
+impl<const K: usize> Lumped<K> for Impact7<'_, K> {
     type Forces = Forces7;
 
     fn excitation(&self) -> &Excitation {
@@ -385,7 +406,7 @@ impl Lumped<N> for Impact7<'_> {
     }
 
     #[inline]
-    fn forces(&self, y: &[f64; N], e: &Point) -> Forces7 {
+    fn forces(&self, y: &[f64; K], e: &Point) -> Forces7 {
         self.model.forces(y, e)
     }
 
@@ -394,12 +415,13 @@ impl Lumped<N> for Impact7<'_> {
     /// wheelset, rail, rigid tie (Eq 26 for one rail, z̄_t = z_t) and ballast, then the
     /// tie bending modes (Eq 25: M_t q̈_n + 2ζ_nω_nM_t q̇_n + ω_n²M_t q_n = φ_n(L_o)·(F_B −
     /// F_R), the generalized force of Eq 21, with ω_n from Eq 27 and ζ_n from Eq 28
-    /// given as Table 4-3 rows), then the energy quadratures (Eq 20's modal damping
-    /// among them). State and derivatives in m, rad, m/s, rad/s, J.
+    /// given as Table 4-3 rows), then, with all [`N`] states, the energy quadratures
+    /// (Eq 20's modal damping among them). State and derivatives in m, rad, m/s, rad/s, J.
     #[inline]
-    fn derivative(&self, y: &[f64; N], e: &Point, f: &Forces7) -> [f64; N] {
+    fn derivative(&self, y: &[f64; K], e: &Point, f: &Forces7) -> [f64; K] {
+        const { assert!(K == N || K == N_MECH) };
         let m = self.model;
-        let mut d = [0.0; N];
+        let mut d = [0.0; K];
         d[..NQ].copy_from_slice(&y[NQ..2 * NQ]);
         let a = &mut d[NQ..2 * NQ];
         a[0] = f.f2 / m.mc;
@@ -416,6 +438,59 @@ impl Lumped<N> for Impact7<'_> {
             a[7 + n] = -2.0 * m.zeta[n] * m.omega[n] * vn - m.omega[n] * m.omega[n] * qn
                 + m.phi[n] * net / m.mt;
         }
+        if K == N {
+            self.energy_rates(y, e, f, &mut d[N_MECH..]);
+        }
+        d
+    }
+
+    /// What a run reports at state `y` with the excitation `e` and the forces `f` there.
+    #[inline]
+    fn sample_of(&self, y: &[f64; K], e: &Point, f: &Forces7) -> Sample {
+        Sample {
+            wheel_rail_n: f.fwz,
+            rail_tie_n: f.ftr,
+            foundation_n: f.fbg,
+            suspension_n: f.fp1,
+            geometry_error_m: e.ez,
+            displacements_m: [y[0], y[3], y[4], y[5]],
+        }
+    }
+
+    /// The event functions from the forces: contact (the unclamped wheel/rail force) and
+    /// the rail/tie pad's deflection.
+    #[inline]
+    fn event_values(f: &Forces7, out: &mut [f64]) {
+        out[0] = f.fwz_raw;
+        out[1] = f.d;
+    }
+
+    fn scales(&self) -> [f64; K] {
+        let m = self.model;
+        let p = m.dzh;
+        let w = (m.k_contact() * (1.0 / m.ma + 1.0 / m.mr)).sqrt();
+        let mut s = [1.0; K];
+        for (i, v) in s.iter_mut().enumerate().take(2 * NQ) {
+            let base = if i % NQ == 2 { p / m.arm } else { p };
+            *v = if i < NQ { base } else { base * w };
+        }
+        s
+    }
+
+    fn error_controlled(&self) -> usize {
+        N_MECH
+    }
+
+    fn event_count(&self) -> usize {
+        2
+    }
+}
+
+impl<const K: usize> Impact7<'_, K> {
+    /// The rates of the energy quadratures into `d` (five).
+    #[inline]
+    fn energy_rates(&self, y: &[f64; K], e: &Point, f: &Forces7, d: &mut [f64]) {
+        let m = self.model;
         // energy account (≥ 0 each): vehicle, contact, pad, foundation; excitation work
         let v = &y[NQ..2 * NQ];
         let vj1 = v[1] + m.arm * v[2];
@@ -437,58 +512,13 @@ impl Lumped<N> for Impact7<'_> {
         } else {
             0.0
         };
-        d[2 * NQ] = d_vehicle;
-        d[2 * NQ + 1] = d_contact;
-        d[2 * NQ + 2] = d_pad;
-        d[2 * NQ + 3] = d_found;
-        d[2 * NQ + 4] = f.fwz * e.ezd + dur_dt;
-        d
-    }
-
-    /// What a run reports at state `y` with the excitation `e` and the forces `f` there.
-    #[inline]
-    fn sample_of(&self, y: &[f64; N], e: &Point, f: &Forces7) -> Sample {
-        Sample {
-            wheel_rail_n: f.fwz,
-            rail_tie_n: f.ftr,
-            foundation_n: f.fbg,
-            suspension_n: f.fp1,
-            geometry_error_m: e.ez,
-            displacements_m: [y[0], y[3], y[4], y[5]],
-        }
-    }
-
-    /// The event functions from the forces: contact (the unclamped wheel/rail force) and
-    /// the rail/tie pad's deflection.
-    #[inline]
-    fn event_values(f: &Forces7, out: &mut [f64]) {
-        out[0] = f.fwz_raw;
-        out[1] = f.d;
-    }
-
-    fn scales(&self) -> [f64; N] {
-        let m = self.model;
-        let p = m.dzh;
-        let w = (m.k_contact() * (1.0 / m.ma + 1.0 / m.mr)).sqrt();
-        let mut s = [1.0; N];
-        for (i, v) in s.iter_mut().enumerate().take(2 * NQ) {
-            let base = if i % NQ == 2 { p / m.arm } else { p };
-            *v = if i < NQ { base } else { base * w };
-        }
-        s
-    }
-
-    fn error_controlled(&self) -> usize {
-        2 * NQ
-    }
-
-    fn event_count(&self) -> usize {
-        2
+        d.copy_from_slice(&[d_vehicle, d_contact, d_pad, d_found, f.fwz * e.ezd + dur_dt]);
     }
 }
 
-impl ImpactSystem<N> for Impact7<'_> {
-    fn energy(&self, t: f64, y: &[f64; N]) -> f64 {
+impl<const K: usize> ImpactSystem<K> for Impact7<'_, K> {
+    const ENERGY_ACCOUNT: bool = K == N;
+    fn energy(&self, t: f64, y: &[f64; K]) -> f64 {
         self.model.energy(y, &self.exc.at(t))
     }
     fn static_load(&self) -> f64 {
