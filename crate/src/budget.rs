@@ -6,8 +6,9 @@
 //! [`run_within`] makes a budget the active one while a scenario runs (one per
 //! thread: a run is single-threaded, on the page one per worker). It is checked at
 //! every progress report, so between the cells and runs of every sweep and search, and
-//! at the start of every time-domain run ([`crate::impact::Model::run`] also checks it
-//! inside each run at its progress reports). Exceeding it ends the run with
+//! at the start of every time-domain run ([`crate::impact::Model::run`] and a sweep's
+//! settling cell, on whichever thread it runs, also check it inside each run at its
+//! progress reports). Exceeding it ends the run with
 //! [`Error::TimeBudget`], which names the budget and what to change.
 
 use std::cell::Cell;
@@ -217,6 +218,43 @@ mod tests {
         assert!(msg.contains("--time-budget SECONDS"), "{msg}");
         assert!(!msg.contains("cancelled"), "{msg}");
         assert_eq!(e.field(), "");
+    }
+
+    /// Every run of a sweep reads the budget, on whichever thread it runs: a cell that
+    /// may stop once settled as well as a full one (a sweep's spawned threads report no
+    /// progress; before this, a settling cell never read the clock there).
+    #[test]
+    fn every_kind_of_sweep_cell_reads_the_budget() {
+        use crate::formulas::flat::FlatShape;
+        use crate::model::four_dof::{DefectSite, FourDof, V_EPS_DEFAULT};
+        use crate::sweep::{flat_impact, flat_impact_settling, FlatSpec, FLAT_POST_S};
+        let t = crate::presets::table4_2_flat();
+        let m =
+            crate::impact::Model::Four(FourDof::new(&t, DefectSite::Wheel, V_EPS_DEFAULT).unwrap());
+        let spec = FlatSpec {
+            shape: FlatShape::Rounded,
+            length_m: 0.05,
+            radius_m: t.rwhl,
+        };
+        let rs = crate::sim::RunSettings::default();
+        for settling in [true, false] {
+            let cell = || {
+                if settling {
+                    flat_impact_settling(&m, &spec, 13.4, FLAT_POST_S, &rs)
+                } else {
+                    flat_impact(&m, &spec, 13.4, FLAT_POST_S, &rs)
+                }
+            };
+            assert!(run_within(None, cell).is_ok());
+            // the ticking clock (1 s a reading): run_within's own check at 1 s passes,
+            // the cell's first at 2 s is over
+            let b = Budget::start(ticking, 1.5, "x").unwrap();
+            let r = run_within(Some(b), cell);
+            assert!(
+                matches!(r, Err(Error::TimeBudget { .. })),
+                "settling {settling}: {r:?}"
+            );
+        }
     }
 
     #[test]

@@ -42,13 +42,14 @@ fn limit(peak: f64, stat: f64) -> f64 {
 /// One run of a flat sweep cell that may stop once settled: `t_quiet_s` is when the
 /// excitation ends (s; nothing excites the model after it). The peak forces and the
 /// zero-load flag are those of the full run; the end time, energy account and statistics
-/// are those of the shortened run.
+/// are those of the shortened run. `progress` as in [`super::run`].
 pub(crate) fn run_until_settled<const N: usize, S: Settle<N>>(
     sys: &S,
     exc: &Excitation,
     t_end_s: f64,
     t_quiet_s: f64,
     rs: &RunSettings,
+    progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<Summary> {
     let e_static = sys.energy(0.0, &[0.0; N]);
     let at_rest = sys.sample(0.0, &[0.0; N]);
@@ -68,5 +69,5 @@ pub(crate) fn run_until_settled<const N: usize, S: Settle<N>>(
             !lost,
         )
     };
-    run_with(sys, exc, t_end_s, None, rs, &mut |_| true, Some(&check)).map(|r| r.0)
+    run_with(sys, exc, t_end_s, None, rs, progress, Some(&check)).map(|r| r.0)
 }
