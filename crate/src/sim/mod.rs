@@ -52,6 +52,12 @@ pub struct RunSettings {
     pub record: bool,
     /// The P1 and P2 time windows (switches `p1_window`, `p2_delay`, `p2_end`).
     pub windows: crate::model::options::JointWindows,
+    /// Keep the energy account of Section 5.1 (its quadratures integrated with the
+    /// motion). A run of peaks only (a sweep's cell, a search over speeds) switches it off
+    /// and runs a lumped model's motion alone: the same steps and forces to the bit,
+    /// 14-15 % fewer instructions, and [`Summary::energy`] `None` (the crate's feature
+    /// `compact` keeps the quadratures, so its runner is compiled once per model).
+    pub energy_account: bool,
 }
 
 impl Default for RunSettings {
@@ -65,6 +71,7 @@ impl Default for RunSettings {
             p2_lowpass_order: crate::signal::LowPassOrder::Two,
             record: true,
             windows: Default::default(),
+            energy_account: true,
         }
     }
 }

@@ -49,7 +49,7 @@ impl FlatSpec {
     }
 }
 
-/// One flat impact.
+/// One flat impact: its peaks and contact losses (no history, no energy account).
 pub fn flat_impact(
     model: &Model,
     flat: &FlatSpec,
@@ -58,10 +58,11 @@ pub fn flat_impact(
     rs: &RunSettings,
 ) -> Result<Summary> {
     let exc = flat.excitation(speed_m_s);
-    // peaks and contact loss need no recorded history
+    // peaks and contact loss need no recorded history, nor the energy account
     let rs = RunSettings {
         record: false,
         keep_history: false,
+        energy_account: false,
         ..*rs
     };
     model

@@ -214,19 +214,23 @@ fn a_short_part_leaves_its_rows_unset() {
     assert!(z[2].is_nan() && z[3].is_nan());
 }
 
-/// A sweep's cells run the models without their energy quadratures
-/// (`Impact::mechanical`): the same steps, peaks, minima, zero-load intervals and history
-/// to the bit as the run with them, only the energy account missing.
+/// A run of peaks only (`RunSettings::energy_account` off: a sweep's cells, the searches)
+/// runs a lumped model's motion alone (`Impact::mechanical`, `Impact7::mechanical`): the
+/// same steps, peaks, minima, zero-load intervals and history to the bit as the run with
+/// the quadratures, only the energy account missing.
 #[test]
 fn a_run_without_the_energy_account_is_the_same_run_to_the_bit() {
-    use crate::model::seven_dof::{Impact7, SevenDof};
     let t = crate::presets::table4_2_flat();
-    let m4 = FourDof::new(&t, DefectSite::Wheel, V_EPS_DEFAULT).unwrap();
-    let m7 = SevenDof::new(&crate::presets::freight_on_concrete(), V_EPS_DEFAULT).unwrap();
-    let rs = RunSettings {
-        keep_history: true,
-        ..RunSettings::default()
-    };
+    let models = [
+        Model::Four(FourDof::new(&t, DefectSite::Wheel, V_EPS_DEFAULT).unwrap()),
+        Model::Seven(
+            crate::model::seven_dof::SevenDof::new(
+                &crate::presets::freight_on_concrete(),
+                V_EPS_DEFAULT,
+            )
+            .unwrap(),
+        ),
+    ];
     let mut airborne = 0;
     for (len_in, mph) in [(1.0, 20.0), (2.0, 40.0), (3.0, 70.0), (0.5, 100.0)] {
         let spec = FlatSpec {
@@ -237,57 +241,31 @@ fn a_run_without_the_energy_account_is_the_same_run_to_the_bit() {
         let v = mph * MPH;
         let exc = spec.excitation(v);
         let dur = spec.duration(v, FLAT_POST_S);
-        let run4 = |full: bool| {
-            if full {
-                sim::run(
-                    &four_dof::Impact::new(&m4, &exc),
-                    &exc,
-                    dur,
-                    None,
-                    &rs,
-                    &mut |_| true,
-                )
-            } else {
-                let sys = four_dof::Impact::mechanical(&m4, &exc);
-                sim::run(&sys, &exc, dur, None, &rs, &mut |_| true)
-            }
-            .unwrap()
-        };
-        let run7 = |full: bool| {
-            if full {
-                sim::run(&Impact7::new(&m7, &exc), &exc, dur, None, &rs, &mut |_| {
-                    true
-                })
-            } else {
-                sim::run(
-                    &Impact7::mechanical(&m7, &exc),
-                    &exc,
-                    dur,
-                    None,
-                    &rs,
-                    &mut |_| true,
-                )
-            }
-            .unwrap()
-        };
-        for (name, (with, with_h), (without, without_h)) in [
-            ("4-DOF", run4(true), run4(false)),
-            ("7-DOF", run7(true), run7(false)),
-        ] {
+        for m in &models {
+            let run = |energy_account| {
+                let rs = RunSettings {
+                    keep_history: true,
+                    energy_account,
+                    ..RunSettings::default()
+                };
+                m.run(&exc, dur, None, &rs, &mut |_| true).unwrap()
+            };
+            let (name, (with, with_h), (without, without_h)) = (m.name(), run(true), run(false));
             assert!(with.energy.is_some() && without.energy.is_none(), "{name}");
             assert!(with.stats.accepted > 50, "{name}: {:?}", with.stats);
             airborne += with.has_zero_load() as usize;
+            let case = format!("{name} {len_in} in {mph} mph");
             assert_eq!(
                 Summary {
                     energy: None,
                     ..with
                 },
                 without,
-                "{name} {len_in} in {mph} mph"
+                "{case}"
             );
             let (a, b) = (with_h.unwrap(), without_h.unwrap());
-            assert!(a.t.len() > 100, "{name}: {} samples", a.t.len());
-            assert!(a == b, "{name} {len_in} in {mph} mph: the histories differ");
+            assert!(a.t.len() > 100, "{case}: {} samples", a.t.len());
+            assert!(a == b, "{case}: the histories differ");
         }
     }
     assert!(
