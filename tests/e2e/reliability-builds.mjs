@@ -68,6 +68,36 @@ function deploy(site, dir) {
   renameSync(tmp, site);
 }
 
+/**
+ * Clicks Reload on the update offer and waits for the page's load. On a timeout the
+ * error says where the page and its service workers were (this step timed out in 2 of
+ * 5 CI runs, each passing when run again, and never here: the next failure must say
+ * more than "Timeout").
+ */
+async function reloadOnOffer(page) {
+  try {
+    await Promise.all([page.waitForEvent("load", { timeout: 30000 }), page.click('#notice-update [data-action="Reload"]')]);
+  } catch (e) {
+    const state = await page
+      .evaluate(async () => {
+        const reg = await navigator.serviceWorker.getRegistration();
+        const w = (x) => (x ? new URL(x.scriptURL).search + " " + x.state : "none");
+        return JSON.stringify({
+          url: location.href,
+          readyState: document.readyState,
+          build: document.documentElement.dataset.build || "",
+          controller: w(navigator.serviceWorker.controller),
+          installing: w(reg && reg.installing),
+          waiting: w(reg && reg.waiting),
+          active: w(reg && reg.active),
+          notice: (document.getElementById("notice-update") || {}).textContent || "",
+        });
+      })
+      .catch((err) => "page state unreadable: " + err.message);
+    throw new Error(e.message.split("\n")[0] + "; page then: " + state);
+  }
+}
+
 /** What the loaded page runs: its marks (one per script), build stamp, update offer. */
 async function loaded(page) {
   return page.evaluate(() => ({
@@ -145,7 +175,7 @@ async function buildChecks() {
     const other = await newPage(ctx, "builds, second tab");
     await other.goto(url);
     await oneBuild(other, "A", "a second tab before the update");
-    await Promise.all([p.waitForEvent("load", { timeout: 30000 }), p.click('#notice-update [data-action="Reload"]')]);
+    await reloadOnOffer(p);
     s = await oneBuild(p, "B", "after Reload on the update offer");
     await other.waitForFunction(() => /another tab/.test(document.getElementById("notice-update")?.textContent || ""), null, { timeout: 10000 });
     await other.close();
@@ -168,7 +198,7 @@ async function buildChecks() {
     await p.reload();
     await oneBuild(p, "B", "first load after the rollback");
     await p.waitForFunction(() => document.getElementById("notice-update") && !document.getElementById("notice-update").hidden, null, { timeout: 30000 });
-    await Promise.all([p.waitForEvent("load", { timeout: 30000 }), p.click('#notice-update [data-action="Reload"]')]);
+    await reloadOnOffer(p);
     await oneBuild(p, "A", "after Reload on the rollback");
     notes.push("rollback offered and applied");
   } finally {
