@@ -196,6 +196,10 @@ async function sweep(b) {
   await b.type(field("inputs.speed_count"), "30");
   await b.exec(() => {
     window.__workers = 0;
+    // the fast module arriving mid-sweep replaces each worker after its answer
+    // (scripts/WEB_CONVENTIONS.md, "The fast module"): one more construction per worker
+    window.__fastDuring = false;
+    window.addEventListener("railimpact-fast", () => (window.__fastDuring = true), { once: true });
     const W = window.Worker;
     window.Worker = function (...a) {
       window.__workers++;
@@ -208,14 +212,19 @@ async function sweep(b) {
   await b.click("#panel-flat_sweep .btn.primary");
   await panelDone(b, "flat_sweep", prev, 180000);
   const secs = (Date.now() - t) / 1000;
-  const [pct, workers, status] = await b.exec(() => [
+  const [pct, workers, status, fastDuring] = await b.exec(() => [
     document.querySelector("#panel-flat_sweep [role=progressbar]").getAttribute("aria-valuenow"),
     window.__workers,
     document.querySelector("#panel-flat_sweep .status").textContent,
+    window.__fastDuring,
   ]);
   assert(pct === "100", `sweep progress ends at ${pct}`);
   const n = await b.exec(() => Math.max(1, Math.min(4, navigator.hardwareConcurrency || 2)));
-  assert(workers === n, `the sweep started ${workers} workers, the page asks for ${n}`);
+  if (fastDuring) {
+    assert(workers >= n && workers <= 2 * n, `the sweep started ${workers} workers with the fast module arriving during it; the page asks for ${n}, each replaced at most once`);
+  } else {
+    assert(workers === n, `the sweep started ${workers} workers, the page asks for ${n}`);
+  }
   return `sweep 720 cells on ${workers} workers in ${secs.toFixed(1)} s ("${status}")`;
 }
 
