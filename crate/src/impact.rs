@@ -38,14 +38,11 @@ impl Model {
         // the caller's wall-clock budget, if any, at the start and at each report
         crate::budget::check()?;
         let progress = &mut |f: f64| crate::budget::within() && progress(f);
-        // the motion alone for a run of peaks only (`rs.energy_account` off), unless the
-        // build is the compact one (which compiles the runner once per model)
-        #[cfg(not(feature = "compact"))]
-        let motion_only = !rs.energy_account;
+        // a run of peaks only (`rs.energy_account` off) without the energy quadratures
+        let peaks_only = !rs.energy_account;
         crate::budget::explain(match self {
-            #[cfg(not(feature = "compact"))]
-            Model::Four(m) if motion_only => sim::run(
-                &four_dof::Impact::mechanical(m, exc),
+            Model::Four(m) if peaks_only => sim::run(
+                &four_dof::Impact::peaks_only(m, exc),
                 exc,
                 t_end_s,
                 gap_s,
@@ -60,9 +57,8 @@ impl Model {
                 rs,
                 progress,
             ),
-            #[cfg(not(feature = "compact"))]
-            Model::Seven(m) if motion_only => sim::run(
-                &seven_dof::Impact7::mechanical(m, exc),
+            Model::Seven(m) if peaks_only => sim::run(
+                &seven_dof::Impact7::peaks_only(m, exc),
                 exc,
                 t_end_s,
                 gap_s,

@@ -23,8 +23,11 @@ use crate::model::{four_dof, seven_dof};
 const ENERGY_MARGIN: f64 = 1.05;
 
 /// A model whose later forces can be bounded from its excess energy once the
-/// excitation is over.
-pub trait Settle<const N: usize>: ImpactSystem<N> {
+/// excitation is over: it names its contact and pad ([`LumpedBounds`]).
+pub(crate) trait Settle<const N: usize>: ImpactSystem<N> {
+    /// The model's two bounded elements.
+    fn bounds(&self) -> LumpedBounds;
+
     /// Whether, from (t, y) on with no excitation, the wheel/rail force stays below
     /// `fwz_lim` (N), the rail/tie force below `ftr_lim` (N) and, when `keep_contact`,
     /// the wheel/rail force stays positive. `e_static` is the static state's energy, J.
@@ -36,7 +39,11 @@ pub trait Settle<const N: usize>: ImpactSystem<N> {
         fwz_lim: f64,
         ftr_lim: f64,
         keep_contact: bool,
-    ) -> bool;
+    ) -> bool {
+        let excess = self.energy(t, y) - e_static;
+        self.bounds()
+            .bounded(excess, fwz_lim, ftr_lim, keep_contact)
+    }
 }
 
 /// A stiffening spring of the bounds, carrying f ≥ 0 (N) at the deflection d(f) =
@@ -144,7 +151,7 @@ fn spring_damper_bounded(s: &Spring, c: f64, inv_mu: f64, e: f64, lim: f64, low:
 /// `fst` N, damping `ch` N·s/m, 1/μ of wheelset and rail `inv_mu_contact` 1/kg) and its
 /// rail/tie pad (static deflection `dzr` m, damping at most `c_pad`, 1/μ of the rail and
 /// what the pad's other side moves with `inv_mu_pad`).
-struct LumpedBounds {
+pub(crate) struct LumpedBounds {
     fst: f64,
     dzh: f64,
     ch: f64,
@@ -212,17 +219,8 @@ fn convex_min_above(g: impl Fn(f64) -> (f64, f64, f64), lo: f64, hi: f64, e: f64
 }
 
 impl<const K: usize> Settle<K> for four_dof::Impact<'_, K> {
-    fn settled(
-        &self,
-        t: f64,
-        y: &[f64; K],
-        e_static: f64,
-        fwz_lim: f64,
-        ftr_lim: f64,
-        keep_contact: bool,
-    ) -> bool {
+    fn bounds(&self) -> LumpedBounds {
         let m = self.model;
-        let excess = self.energy(t, y) - e_static;
         LumpedBounds {
             fst: m.fst,
             dzh: m.dzh,
@@ -232,7 +230,6 @@ impl<const K: usize> Settle<K> for four_dof::Impact<'_, K> {
             c_pad: m.cr * m.cr_ext.max(1.0),
             inv_mu_pad: 1.0 / m.mr + 1.0 / m.mt,
         }
-        .bounded(excess, fwz_lim, ftr_lim, keep_contact)
     }
 }
 
@@ -245,17 +242,8 @@ impl<const K: usize> Settle<K> for four_dof::Impact<'_, K> {
 /// compression or not. (The bound asked before that the pad stay in compression with
 /// its damper's pull below FTRUP, which held a cell in its post-window 5 % longer.)
 impl<const K: usize> Settle<K> for seven_dof::Impact7<'_, K> {
-    fn settled(
-        &self,
-        t: f64,
-        y: &[f64; K],
-        e_static: f64,
-        fwz_lim: f64,
-        ftr_lim: f64,
-        keep_contact: bool,
-    ) -> bool {
+    fn bounds(&self) -> LumpedBounds {
         let m = self.model;
-        let excess = self.energy(t, y) - e_static;
         let phi2: f64 = m.phi.iter().map(|p| p * p).sum();
         LumpedBounds {
             fst: m.fst,
@@ -266,7 +254,6 @@ impl<const K: usize> Settle<K> for seven_dof::Impact7<'_, K> {
             c_pad: m.cr * m.cr_ext.max(1.0),
             inv_mu_pad: 1.0 / m.mr + (1.0 + phi2) / m.mt,
         }
-        .bounded(excess, fwz_lim, ftr_lim, keep_contact)
     }
 }
 

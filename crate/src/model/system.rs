@@ -5,6 +5,18 @@
 use crate::model::excitation::{Excitation, Point};
 use crate::solver::{LastStages, Ode};
 
+/// The state length of a run of peaks only, for a model of `all` states whose first
+/// `motion` are its motion: the motion alone, or (the crate's feature `compact`, the
+/// page's small wasm) all of them, so the runner is compiled once per model. The one
+/// place that feature is read.
+pub const fn peaks_only_states(all: usize, motion: usize) -> usize {
+    if cfg!(feature = "compact") {
+        all
+    } else {
+        motion
+    }
+}
+
 /// What the run needs from an impact model beyond its equations of motion. With its
 /// energy account ([`ImpactSystem::ENERGY_ACCOUNT`]) the last five states of a model are
 /// the quadratures [vehicle, contact, pad, foundation dissipation, excitation work] (J);

@@ -364,22 +364,16 @@ pub fn flat_impact_settling(
     rs: &RunSettings,
 ) -> Result<Summary> {
     match model {
-        // the motion alone: the same peaks as with the energy account, 14-15 % fewer
-        // instructions; the "compact" build (crate/Cargo.toml) keeps one runner a model
+        // the motion alone (`peaks_only`): the same peaks as with the energy account,
+        // 14-15 % fewer instructions
         Model::Four(m) => {
             let exc = flat.excitation(speed_m_s);
-            #[cfg(not(feature = "compact"))]
-            let sys = four_dof::Impact::mechanical(m, &exc);
-            #[cfg(feature = "compact")]
-            let sys = four_dof::Impact::new(m, &exc);
+            let sys = four_dof::Impact::peaks_only(m, &exc);
             settling_run(&sys, &exc, flat, speed_m_s, post_s, rs)
         }
         Model::Seven(m) => {
             let exc = flat.excitation(speed_m_s);
-            #[cfg(not(feature = "compact"))]
-            let sys = seven_dof::Impact7::mechanical(m, &exc);
-            #[cfg(feature = "compact")]
-            let sys = seven_dof::Impact7::new(m, &exc);
+            let sys = seven_dof::Impact7::peaks_only(m, &exc);
             settling_run(&sys, &exc, flat, speed_m_s, post_s, rs)
         }
         Model::Beam(_) => flat_impact(model, flat, speed_m_s, post_s, rs),

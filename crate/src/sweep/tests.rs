@@ -215,7 +215,7 @@ fn a_short_part_leaves_its_rows_unset() {
 }
 
 /// A run of peaks only (`RunSettings::energy_account` off: a sweep's cells, the searches)
-/// runs a lumped model's motion alone (`Impact::mechanical`, `Impact7::mechanical`): the
+/// runs a lumped model's motion alone (`Impact::peaks_only`, `Impact7::peaks_only`): the
 /// same steps, peaks, minima, zero-load intervals and history to the bit as the run with
 /// the quadratures, only the energy account missing.
 #[test]

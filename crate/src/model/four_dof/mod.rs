@@ -6,7 +6,7 @@
 //! State: `[zc, za, zr, zt, vc, va, vr, vt, E_susp, E_contact, E_pad, E_ballast, W_exc]`
 //! (m, m/s, J). The last five are quadratures of dissipated energy and of the work done
 //! by the excitation (Section 5.1), kept out of the error norm. A run of peaks only (a
-//! sweep's cell) integrates the first [`N_MECH`] states alone ([`Impact::mechanical`]).
+//! sweep's cell) integrates the first [`N_MECH`] states alone ([`Impact::peaks_only`]).
 
 mod modes;
 mod table;
@@ -24,6 +24,8 @@ use crate::model::system::{ImpactSystem, Lumped, Sample};
 pub const N: usize = 13;
 /// The mechanical states (displacements and velocities), ahead of the quadratures.
 pub const N_MECH: usize = 8;
+/// The states of a run of peaks only ([`Impact::peaks_only`]).
+pub const N_PEAKS: usize = crate::model::system::peaks_only_states(N, N_MECH);
 
 /// The mechanical states of a state of `K` ≥ [`N_MECH`] states (checked at compile time).
 #[inline]
@@ -332,7 +334,7 @@ pub struct Forces {
 
 /// The model under an excitation: the ODE the solver integrates, of `K` states: all
 /// [`N`] ([`Impact::new`]: the energy account of Section 5.1 with the motion) or the
-/// [`N_MECH`] mechanical ones ([`Impact::mechanical`]: a run of peaks only, such as a
+/// [`N_MECH`] mechanical ones ([`Impact::peaks_only`]: a run of peaks only, such as a
 /// sweep's cell, where the five quadratures were more than a third of each step's
 /// arithmetic). The quadratures never feed back and stay out of the error norm, so both
 /// give the same motion, forces and steps to the bit.
@@ -348,9 +350,10 @@ impl<'a> Impact<'a> {
     }
 }
 
-impl<'a> Impact<'a, N_MECH> {
-    /// The model's motion alone, without its energy account.
-    pub fn mechanical(model: &'a FourDof, exc: &'a Excitation) -> Self {
+impl<'a> Impact<'a, N_PEAKS> {
+    /// The model for a run of peaks only: its motion alone, without the energy account
+    /// ([`N_PEAKS`]: all states in the compact build).
+    pub fn peaks_only(model: &'a FourDof, exc: &'a Excitation) -> Self {
         Impact { model, exc }
     }
 }

@@ -6,7 +6,7 @@
 //!
 //! State: `[zc, zs, θs, za, zr, zt, zb, q1..q4, velocities (11), E_vehicle, E_contact,
 //! E_pad, E_foundation, W_exc]` (m, rad, m/s, rad/s, J); a run of peaks only integrates
-//! the first [`N_MECH`] (the motion, [`Impact7::mechanical`]).
+//! the first [`N_MECH`] (the motion, [`Impact7::peaks_only`]).
 
 mod modes;
 mod table;
@@ -26,6 +26,8 @@ pub const NQ: usize = 11;
 pub const N: usize = 2 * NQ + 5;
 /// The mechanical states (positions and velocities), ahead of the quadratures.
 pub const N_MECH: usize = 2 * NQ;
+/// The states of a run of peaks only ([`Impact7::peaks_only`]).
+pub const N_PEAKS: usize = crate::model::system::peaks_only_states(N, N_MECH);
 
 /// Model constants of the 7-DOF model, SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -376,7 +378,7 @@ pub struct Forces7 {
 }
 
 /// The 7-DOF model under an excitation, of `K` states: all [`N`] ([`Impact7::new`]: with
-/// the energy account) or the [`N_MECH`] of the motion ([`Impact7::mechanical`]: peaks
+/// the energy account) or the [`N_MECH`] of the motion ([`Impact7::peaks_only`]: peaks
 /// only; the same motion, forces and steps to the bit, the quadratures never feeding
 /// back nor entering the error norm).
 pub struct Impact7<'a, const K: usize = N> {
@@ -391,9 +393,10 @@ impl<'a> Impact7<'a> {
     }
 }
 
-impl<'a> Impact7<'a, N_MECH> {
-    /// The model's motion alone, without its energy account.
-    pub fn mechanical(model: &'a SevenDof, exc: &'a Excitation) -> Self {
+impl<'a> Impact7<'a, N_PEAKS> {
+    /// The model for a run of peaks only: its motion alone, without the energy account
+    /// ([`N_PEAKS`]: all states in the compact build).
+    pub fn peaks_only(model: &'a SevenDof, exc: &'a Excitation) -> Self {
         Impact7 { model, exc }
     }
 }
