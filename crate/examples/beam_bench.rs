@@ -21,9 +21,9 @@ fn flat_case() -> (Table42, Excitation, f64) {
     let t = presets::table4_2_flat();
     let v = 30.0 * MPH;
     let l = 2.0 * INCH;
-    let exc = Excitation {
-        speed_m_s: v,
-        sources: vec![Source::Flat {
+    let exc = Excitation::new(
+        v,
+        vec![Source::Flat {
             shape: FlatShape::Rounded,
             length_m: l,
             depth_m: flat::depth(FlatShape::Rounded, l, t.rwhl),
@@ -31,20 +31,20 @@ fn flat_case() -> (Table42, Excitation, f64) {
             start_m: v * 1e-3,
             period_m: None,
         }],
-    };
+    );
     (t, exc, 20e-3)
 }
 
 fn joint_case() -> (Table42, Excitation, f64) {
     let g = presets::joint50();
     let v = 65.0 * MPH;
-    let exc = Excitation {
-        speed_m_s: v,
-        sources: vec![Source::Joint {
+    let exc = Excitation::new(
+        v,
+        vec![Source::Joint {
             geom: g,
             start_m: 0.0,
         }],
-    };
+    );
     (presets::table4_2_joint(), exc, g.gap_m() / v + 40e-3)
 }
 

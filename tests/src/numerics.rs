@@ -21,10 +21,7 @@ pub fn static_state_is_equilibrium_under_every_preset() {
         let t = presets::table4_2(name).unwrap();
         for site in [DefectSite::Wheel, DefectSite::RailJoint] {
             let m = FourDof::new(&t, site, V_EPS_DEFAULT).unwrap();
-            let exc = Excitation {
-                speed_m_s: 25.0,
-                sources: vec![],
-            };
+            let exc = Excitation::new(25.0, vec![]);
             let d = Impact {
                 model: &m,
                 exc: &exc,
@@ -220,10 +217,7 @@ pub fn seven_dof_static_equilibrium_and_energy() {
     use railimpact::solver::Ode;
     for t in [amcoach(), freight_on_concrete()] {
         let m = SevenDof::new(&t, V_EPS_DEFAULT).unwrap();
-        let exc = Excitation {
-            speed_m_s: 30.0,
-            sources: vec![],
-        };
+        let exc = Excitation::new(30.0, vec![]);
         let d = Impact7 {
             model: &m,
             exc: &exc,

@@ -110,10 +110,7 @@ pub fn revolution(
     let c = std::f64::consts::TAU * radius_m;
     let n = ((c / (speed_m_s * rs.record_dt)).ceil() as usize).clamp(64, MAX_SAMPLES_PER_REV);
     let dt = c / (n as f64 * speed_m_s);
-    let exc = Excitation {
-        speed_m_s,
-        sources: vec![defect.source(radius_m, speed_m_s)],
-    };
+    let exc = Excitation::new(speed_m_s, vec![defect.source(radius_m, speed_m_s)]);
     let revs = warmup.min(MAX_WARMUP) + 1;
     // two samples beyond the end so round-off in the sample clock never drops the last
     let t_end = revs as f64 * c / speed_m_s + 2.0 * dt;

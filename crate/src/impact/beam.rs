@@ -239,9 +239,9 @@ mod tests {
         let t = presets::table4_2_flat_empty();
         let v = 55.0 * MPH;
         let l = INCH;
-        let exc = Excitation {
-            speed_m_s: v,
-            sources: vec![Source::Flat {
+        let exc = Excitation::new(
+            v,
+            vec![Source::Flat {
                 shape: FlatShape::Rounded,
                 length_m: l,
                 depth_m: flat::depth(FlatShape::Rounded, l, t.rwhl),
@@ -249,7 +249,7 @@ mod tests {
                 start_m: v * FLAT_LEAD_S,
                 period_m: None,
             }],
-        };
+        );
         let dur = ((v * FLAT_LEAD_S + l) / v + FLAT_POST_S).max(5e-3);
         let tr = BeamTrack::from_table42(&t, TIE_SPACING_DEFAULT, N_BAYS_DEFAULT).unwrap();
         let r = run(&tr, &t, &exc, dur, &BeamSettings::default()).unwrap();
@@ -330,25 +330,24 @@ mod tests {
             record: false,
             ..RunSettings::default()
         };
-        let flat = |v: f64| Excitation {
-            speed_m_s: v,
-            sources: vec![Source::Flat {
-                shape: FlatShape::Rounded,
-                length_m: INCH,
-                depth_m: flat::depth(FlatShape::Rounded, INCH, t.rwhl),
-                radius_m: t.rwhl,
-                start_m: v * 1e-3,
-                period_m: None,
-            }],
+        let flat = |v: f64| {
+            Excitation::new(
+                v,
+                vec![Source::Flat {
+                    shape: FlatShape::Rounded,
+                    length_m: INCH,
+                    depth_m: flat::depth(FlatShape::Rounded, INCH, t.rwhl),
+                    radius_m: t.rwhl,
+                    start_m: v * 1e-3,
+                    period_m: None,
+                }],
+            )
         };
         let geom = crate::formulas::joint::JointGeometry {
             beta_t_per_m: 5.0,
             ..presets::joint50()
         };
-        let joint = Excitation {
-            speed_m_s: 30.0,
-            sources: vec![Source::Joint { geom, start_m: 0.0 }],
-        };
+        let joint = Excitation::new(30.0, vec![Source::Joint { geom, start_m: 0.0 }]);
         let cases = [
             (flat(10.0), 8e-3),
             (joint, geom.gap_m() / 30.0 + 5e-3),

@@ -268,10 +268,7 @@ pub fn parse_impact(o: &mut Obj<'_>) -> Result<ImpactScenario> {
     let rwhl = table.rwhl();
     let solver = solver_inputs(o, 1e-6)?;
     let read = read_excitations(arr, &path, rwhl, speed)?;
-    let exc = Excitation {
-        speed_m_s: speed,
-        sources: read.sources,
-    };
+    let exc = Excitation::new(speed, read.sources);
     let default_dur = (read.extent_m / speed
         + if read.gap_s.is_some() {
             0.0

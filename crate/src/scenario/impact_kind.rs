@@ -121,7 +121,7 @@ fn impact_out(
     if let Some(w) = short_window_warning(sc) {
         out.warnings.push(w);
     }
-    out.scalar("speed", "Speed", Q::Speed, sc.exc.speed_m_s);
+    out.scalar("speed", "Speed", Q::Speed, sc.exc.speed_m_s());
     summary_scalars(&mut out, s, sc.model.fst());
     if let Model::Seven(_) = sc.model {
         out.reading(SEVEN_DOF_READING);

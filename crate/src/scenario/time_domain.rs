@@ -144,7 +144,7 @@ pub(super) fn energy_out(out: &mut Output, s: &Summary, sc: &ImpactScenario) {
         return;
     };
     let total = e.dissipated_j();
-    let v = sc.exc.speed_m_s;
+    let v = sc.exc.speed_m_s();
     let circ = std::f64::consts::TAU * sc.rwhl;
     out.scalar(
         "energy_vehicle",

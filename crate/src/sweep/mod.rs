@@ -30,9 +30,9 @@ pub struct FlatSpec {
 impl FlatSpec {
     /// The excitation at `speed` (one passage, first contact after [`FLAT_LEAD_S`]).
     pub fn excitation(&self, speed_m_s: f64) -> Excitation {
-        Excitation {
+        Excitation::new(
             speed_m_s,
-            sources: vec![Source::Flat {
+            vec![Source::Flat {
                 shape: self.shape,
                 length_m: self.length_m,
                 depth_m: flat::depth(self.shape, self.length_m, self.radius_m),
@@ -40,7 +40,7 @@ impl FlatSpec {
                 start_m: speed_m_s * FLAT_LEAD_S,
                 period_m: None,
             }],
-        }
+        )
     }
 
     /// Run length for one passage at `speed`, s.
@@ -106,13 +106,13 @@ pub fn joint_passage(
     speed_m_s: f64,
     rs: &RunSettings,
 ) -> Result<(Summary, Option<sim::History>)> {
-    let exc = Excitation {
+    let exc = Excitation::new(
         speed_m_s,
-        sources: vec![Source::Joint {
+        vec![Source::Joint {
             geom: *geom,
             start_m: 0.0,
         }],
-    };
+    );
     let gap = geom.gap_m() / speed_m_s;
     model.run(&exc, gap + 40e-3, Some(gap), rs, &mut |_| true)
 }

@@ -356,10 +356,7 @@ fn sleeper_passing_row(rows: &mut Vec<Row>) {
     let t = presets::table4_2_flat();
     let v = 30.0;
     let s = TIE_SPACING_DEFAULT;
-    let exc = Excitation {
-        speed_m_s: v,
-        sources: vec![],
-    };
+    let exc = Excitation::new(v, vec![]);
     let set = BeamSettings {
         keep_history: true,
         ..BeamSettings::default()
@@ -430,9 +427,9 @@ fn sleeper_passing_row(rows: &mut Vec<Row>) {
 /// The excitation of one rounded flat of length `l` (m) on wheel radius `r` (m),
 /// first touching 1 ms after the start.
 fn flat_exc(l: f64, r: f64, v: f64) -> Excitation {
-    Excitation {
-        speed_m_s: v,
-        sources: vec![Source::Flat {
+    Excitation::new(
+        v,
+        vec![Source::Flat {
             shape: FlatShape::Rounded,
             length_m: l,
             depth_m: flat::depth(FlatShape::Rounded, l, r),
@@ -440,7 +437,7 @@ fn flat_exc(l: f64, r: f64, v: f64) -> Excitation {
             start_m: v * 1e-3,
             period_m: None,
         }],
-    }
+    )
 }
 
 /// The report's beam-comparable figures: Joint No. 50 at 65 mph (Section 4.2) and the
@@ -456,13 +453,13 @@ fn joint50_rows(rows: &mut Vec<Row>) {
     let j = presets::table4_2_joint();
     let g = presets::joint50();
     let v = 65.0 * MPH;
-    let exc = Excitation {
-        speed_m_s: v,
-        sources: vec![Source::Joint {
+    let exc = Excitation::new(
+        v,
+        vec![Source::Joint {
             geom: g,
             start_m: 0.0,
         }],
-    };
+    );
     let why_p1 = "beam model, wheel crossing a suspended joint (gap at mid-bay), joint geometry of Eqs 29-35 without the Eq 35 stiffness change";
     let why_p1_reason = "the lumped model puts a 127 lb rail mass under the wheel on one spring; the beam's point impedance at the P1 frequencies (1-2 kHz) is a smaller mass-like part plus the radiation damping of the bending waves that carry energy away along the rail, so the wheel hits a lighter, lossy rail";
     let r = match track(TIE_SPACING_DEFAULT, N_BAYS_DEFAULT)

@@ -349,13 +349,13 @@ fn engine_burn_rows(rows: &mut Vec<Row>, m7: SevenDof) {
     let kip = KIP_N;
     let burn = presets::engine_burn();
     let v = 120.0 * MPH;
-    let exc = Excitation {
-        speed_m_s: v,
-        sources: vec![Source::Joint {
+    let exc = Excitation::new(
+        v,
+        vec![Source::Joint {
             geom: burn,
             start_m: 0.0,
         }],
-    };
+    );
     let dur = burn.track_span_m() / v + 30e-3;
     let rs = RunSettings {
         record: false,

@@ -86,8 +86,8 @@ pub fn run_with_progress(
 
 /// Time of the first joint gap of `exc`, s.
 pub fn joint_gap_s(exc: &Excitation) -> Option<f64> {
-    exc.sources.iter().find_map(|s| match s {
-        Source::Joint { geom, start_m } => Some((start_m + geom.gap_m()) / exc.speed_m_s),
+    exc.sources().iter().find_map(|s| match s {
+        Source::Joint { geom, start_m } => Some((start_m + geom.gap_m()) / exc.speed_m_s()),
         _ => None,
     })
 }
@@ -101,7 +101,7 @@ pub fn run_assembled(
     set: &BeamSettings,
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<BeamRun> {
-    let v = exc.speed_m_s;
+    let v = exc.speed_m_s();
     check_run(v, t_end_s, set)?;
     let gap_s = joint_gap_s(exc);
     let x0 = placement(m, exc, t_end_s, set, gap_s)?;
@@ -289,14 +289,14 @@ fn placement(
     set: &BeamSettings,
     gap_s: Option<f64>,
 ) -> Result<f64> {
-    let travel = exc.speed_m_s * t_end_s;
+    let travel = exc.speed_m_s() * t_end_s;
     let s = m.track.spacing_m;
     let x0 = match set.start_m {
         Some(x) => x,
         None => {
             let mut x0 = 0.5 * (m.l - travel);
             if let Some(g) = gap_s {
-                let x_gap = x0 + exc.speed_m_s * g;
+                let x_gap = x0 + exc.speed_m_s() * g;
                 let mid = ((x_gap / s - 0.5).round() + 0.5) * s;
                 x0 += mid - x_gap;
             }
@@ -345,9 +345,9 @@ mod tests {
     fn flat_exc(v: f64) -> Excitation {
         let r = presets::table4_2_flat().rwhl;
         let l = 2.0 * INCH;
-        Excitation {
-            speed_m_s: v,
-            sources: vec![Source::Flat {
+        Excitation::new(
+            v,
+            vec![Source::Flat {
                 shape: FlatShape::Rounded,
                 length_m: l,
                 depth_m: flat::depth(FlatShape::Rounded, l, r),
@@ -355,7 +355,7 @@ mod tests {
                 start_m: v * 1e-3,
                 period_m: None,
             }],
-        }
+        )
     }
 
     fn flat_run(n_bays: usize, set: &BeamSettings) -> BeamRun {
@@ -373,10 +373,7 @@ mod tests {
         let m = Assembled::new(&tr, &veh, 4000.0, 0.01).unwrap();
         let x0 = 20.3 * TIE_SPACING_DEFAULT;
         let (eta, zt) = m.static_state(x0).unwrap();
-        let exc = Excitation {
-            speed_m_s: 1e-9,
-            sources: vec![],
-        };
+        let exc = Excitation::new(1e-9, vec![]);
         let (nm, ns) = (m.n_modes(), m.n_supports());
         let za0 = m.w_at(x0, &eta) - static_approach(&veh);
         let sys = Moving {
@@ -507,9 +504,9 @@ mod tests {
             } else {
                 FlatShape::Rounded
             };
-            let exc = Excitation {
-                speed_m_s: v,
-                sources: vec![Source::Flat {
+            let exc = Excitation::new(
+                v,
+                vec![Source::Flat {
                     shape,
                     length_m: l,
                     depth_m: flat::depth(shape, l, t.rwhl),
@@ -517,7 +514,7 @@ mod tests {
                     start_m: v * 1e-3,
                     period_m: None,
                 }],
-            };
+            );
             let r = run(&tr, &t, &exc, 1e-3 + l / v + 5e-3, &set).unwrap();
             assert!(r.peak_fwz_n.is_finite() && r.peak_fwz_n > 0.0);
             assert!(r.min_fwz_n >= 0.0);
@@ -540,10 +537,7 @@ mod tests {
             ..presets::joint50()
         };
         let v = 65.0 * MPH;
-        let exc = Excitation {
-            speed_m_s: v,
-            sources: vec![Source::Joint { geom, start_m: 0.0 }],
-        };
+        let exc = Excitation::new(v, vec![Source::Joint { geom, start_m: 0.0 }]);
         let dur = geom.gap_m() / v + 10e-3;
         let base = BeamSettings::default();
         let with = |ratio: f64| BeamSettings {

@@ -17,9 +17,9 @@ pub fn flat_passage(
     speed_m_s: f64,
     post_s: f64,
 ) -> (Excitation, f64) {
-    let exc = Excitation {
+    let exc = Excitation::new(
         speed_m_s,
-        sources: vec![Source::Flat {
+        vec![Source::Flat {
             shape,
             length_m,
             depth_m: flat::depth(shape, length_m, radius_m),
@@ -27,7 +27,7 @@ pub fn flat_passage(
             start_m: speed_m_s * 1e-3,
             period_m: None,
         }],
-    };
+    );
     (exc, 1e-3 + length_m / speed_m_s + post_s)
 }
 

@@ -97,7 +97,7 @@ impl Moving<'_> {
     /// Wheel position at time `t` (s), m.
     #[inline]
     pub fn x_wheel(&self, t: f64) -> f64 {
-        self.x0 + self.exc.speed_m_s * t
+        self.x0 + self.exc.speed_m_s() * t
     }
 
     /// Accelerations at (t, x, v) into `acc`; the forces and powers of the instant.
@@ -128,7 +128,7 @@ impl Moving<'_> {
             p_pad,
             p_ballast,
             p_rail,
-            p_move: c.fwz * self.exc.speed_m_s * c.slope,
+            p_move: c.fwz * self.exc.speed_m_s() * c.slope,
         }
     }
 
@@ -143,7 +143,7 @@ impl Moving<'_> {
         let wd_c = dot(&sc.phi_w, etad);
         let slope = dot(&sc.dphi_w, eta);
         let delta = w_c - x[nm + ns] + e.ez;
-        let ddot = wd_c + self.exc.speed_m_s * slope - v[nm + ns] + e.ezd;
+        let ddot = wd_c + self.exc.speed_m_s() * slope - v[nm + ns] + e.ezd;
         let fh = hertz::force(veh.kh, delta);
         let fwz = if delta > 0.0 {
             (fh + veh.ch * ddot).max(0.0)

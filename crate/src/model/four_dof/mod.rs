@@ -468,10 +468,7 @@ mod tests {
             (presets::table4_2_flat_empty(), DefectSite::Wheel),
         ] {
             let m = FourDof::new(&t, site, V_EPS_DEFAULT).unwrap();
-            let exc = Excitation {
-                speed_m_s: 20.0,
-                sources: vec![],
-            };
+            let exc = Excitation::new(20.0, vec![]);
             let sys = Impact::new(&m, &exc);
             let d = sys.rhs(0.0, &[0.0; N]);
             for (i, a) in d.iter().take(8).enumerate() {
