@@ -294,10 +294,17 @@ async function main() {
     await page.waitForFunction((sel) => document.querySelector(sel).classList.contains("invalid"), lenField, { timeout: 20000 });
     const m2 = await page.locator(lenField + " .msg").textContent();
     assert(/^Flat length L\b/.test(m2) && !/inputs\./.test(m2), "flat length message: " + m2);
+    // the range follows the wheel radius, in the hint and the message, on every flat panel
+    const hint = (sel) => page.locator(sel + " .hint").first().textContent();
+    const sweepMax = '#panel-flat_sweep .field[data-path="inputs.length_max"]';
+    assert(/ to 1\.99 in\b/.test(await hint(lenField)) && / to 1\.99 in\b/.test(m2), "hint or message without the radius: " + (await hint(lenField)) + " / " + m2);
+    assert(/ to 1\.99 in\b/.test(await hint(sweepMax)) && (await page.locator(sweepMax).evaluate((e) => e.classList.contains("invalid"))), "sweep's longest flat: " + (await hint(sweepMax)));
     const prev = await doneMark(page, "flat_impact");
     await page.locator('#panel-flat-vehicle .field[data-path="inputs.vehicle_track.rwhl"] input').fill("");
     await panelDone(page, "flat_impact", prev);
     assert(!(await page.locator(lenField).evaluate((e) => e.classList.contains("invalid"))), "the message stays after the fix");
+    assert(!(await page.locator(sweepMax).evaluate((e) => e.classList.contains("invalid"))), "the sweep's message stays after the fix");
+    assert(/ to 18 in\b/.test(await hint(lenField)), "the preset's radius: " + (await hint(lenField)));
     assert(await page.locator("#banner").isHidden(), "the banner stays after the fix");
     return `"${m1.slice(0, 50)}…", "${m2.slice(0, 60)}…"`;
   });

@@ -150,6 +150,42 @@
     }
 
     /**
+     * The largest allowed value, SI: the schema's, or the scenario's own bound when that is
+     * lower (spec.cap(), e.g. the wheel radius for a flat's length; NaN or none: no cap).
+     */
+    maxSi() {
+      const s = this.spec;
+      const c = typeof s.cap === "function" ? s.cap() : NaN;
+      return c > 0 && c < Infinity && !(c >= s.max) ? c : s.max;
+    }
+
+    /** Whether `si` lies outside [spec.min, maxSi()]. */
+    outOfRange(si) {
+      const max = this.maxSi();
+      return (this.spec.min !== undefined && si < this.spec.min) || (max !== undefined && si > max);
+    }
+
+    /** A range error (`message`, or none when empty), told apart from the other errors. */
+    setRangeError(message) {
+      this.setError(message);
+      this.rangeError = !!message;
+    }
+
+    /**
+     * After the range moved (spec.cap() follows the scenario): the stored value's range
+     * error comes or goes; an error of another kind (an unreadable entry) stays.
+     */
+    recheck() {
+      if (this.error && !this.rangeError) return;
+      this.setRangeError(this.rangeMessage());
+    }
+
+    /** The range error of the stored value ("" when none). */
+    rangeMessage() {
+      return "";
+    }
+
+    /**
      * A message in the user's words: the field named by its label (not its document
      * path), and its allowed range with the unit.
      */
@@ -168,6 +204,7 @@
     }
 
     setError(message) {
+      this.rangeError = false;
       if (message) message = this.words(message);
       this.error = message || "";
       this.msg.textContent = this.error;
@@ -231,12 +268,7 @@
         this.changed();
         return;
       }
-      const s = this.spec;
-      if ((s.min !== undefined && r.si < s.min) || (s.max !== undefined && r.si > s.max)) {
-        this.setError("is out of range: allowed " + this.rangeText() + ".");
-      } else {
-        this.setError("");
-      }
+      this.setRangeError(this.outOfRange(r.si) ? "is out of range: allowed " + this.rangeText() + "." : "");
       this.bind.set(r.doc);
       this.changed();
     }
@@ -251,10 +283,16 @@
     rangeText() {
       const s = this.spec;
       const u = this.unitText() ? " " + this.unitText() : "";
+      const max = this.maxSi();
       if (s.min === undefined) return "";
       // no fixed upper bound: the core caps it from the rest of the scenario
-      if (s.max === undefined) return "at least " + RI.fmt(this.toDisplay(s.min)) + u;
-      return RI.fmt(this.toDisplay(s.min)) + " to " + RI.fmt(this.toDisplay(s.max)) + u;
+      if (max === undefined) return "at least " + RI.fmt(this.toDisplay(s.min)) + u;
+      return RI.fmt(this.toDisplay(s.min)) + " to " + RI.fmt(this.toDisplay(max)) + u;
+    }
+
+    rangeMessage() {
+      const si = this.si();
+      return this.bind.get() !== undefined && isFinite(si) && this.outOfRange(si) ? "is out of range: allowed " + this.rangeText() + "." : "";
     }
 
     render() {
@@ -342,9 +380,8 @@
           this.changed();
           return;
         }
-        const s = this.spec;
-        if ((s.min !== undefined && r.si < s.min) || (s.max !== undefined && r.si > s.max)) {
-          this.setError("value " + (i + 1) + " is out of range: allowed " + this.rangeText() + ".");
+        if (this.outOfRange(r.si)) {
+          this.setRangeError("value " + (i + 1) + " is out of range: allowed " + this.rangeText() + ".");
           this.changed();
           return;
         }
@@ -364,8 +401,16 @@
       const s = this.spec;
       if (s.min === undefined) return "";
       const unit = U.unit(s.q) ? " " + U.unit(s.q) : "";
-      if (s.max === undefined) return "each at least " + RI.fmt(U.toDisplay(s.min, s.q)) + unit;
-      return "each " + RI.fmt(U.toDisplay(s.min, s.q)) + " to " + RI.fmt(U.toDisplay(s.max, s.q)) + unit;
+      const max = this.maxSi();
+      if (max === undefined) return "each at least " + RI.fmt(U.toDisplay(s.min, s.q)) + unit;
+      return "each " + RI.fmt(U.toDisplay(s.min, s.q)) + " to " + RI.fmt(U.toDisplay(max, s.q)) + unit;
+    }
+
+    rangeMessage() {
+      const v = this.bind.get();
+      if (!Array.isArray(v)) return "";
+      const i = v.findIndex((x) => this.outOfRange(U.docToSi(x, this.spec.q, this.path)));
+      return i < 0 ? "" : "value " + (i + 1) + " is out of range: allowed " + this.rangeText() + ".";
     }
 
     values() {

@@ -44,6 +44,21 @@
     values,
 
     /**
+     * The wheel radius of `doc`'s vehicle, m: its override (inputs.vehicle_track.rwhl) or
+     * its preset's row; NaN when neither is readable (then nothing is capped by it).
+     */
+    wheelRadius(doc) {
+      const vt = RI.getPath(doc, "inputs.vehicle_track") || {};
+      if (vt.rwhl !== undefined && vt.rwhl !== null && vt.rwhl !== "") return RI.units.docToSi(vt.rwhl, "length");
+      try {
+        const row = vt.preset && values(vt.preset).rwhl;
+        return row ? row.value : NaN;
+      } catch (e) {
+        return NaN; // an unknown preset: the core names it when the scenario runs
+      }
+    },
+
+    /**
      * Builds the preset selector and the row overrides into `box`, bound to
      * inputs.vehicle_track of every document docs() returns. Returns the fields.
      */

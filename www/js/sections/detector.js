@@ -64,7 +64,7 @@
         defect
       )
     );
-    p.field(g, "quantity", "inputs.defect.length", Object.assign({ label: "Flat length L", defLabel: "default", cite: "Fig 4-12", note: "up to the wheel radius" }, defect));
+    p.field(g, "quantity", "inputs.defect.length", Object.assign({ label: "Flat length L", defLabel: "default", cite: "Fig 4-12", note: "up to the wheel radius", cap: () => RI.vehicle.wheelRadius(p.doc) }, defect));
     const s = p.group("Site (Edgewood: 4 circuits in successive cribs)");
     p.field(s, "count", "inputs.layout.circuits", Object.assign({ label: "Circuits", cite: "Section 5" }, site));
     p.field(s, "quantity", "inputs.layout.spacing", Object.assign({ label: "Crib spacing (tie centres)", defLabel: "default", cite: "Section 5" }, site));

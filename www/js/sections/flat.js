@@ -14,6 +14,8 @@
   const DEFAULT_ALARMS = ["80 kip", "90 kip", "200 kN"];
   const extras = { alarms: DEFAULT_ALARMS.slice(), view: "peak_wheel_rail" };
 
+  /** A flat is at most as long as its wheel's radius: the cap of panel `p`'s length fields. */
+  const wheel = (p) => () => RI.vehicle.wheelRadius(p.doc);
   const isFlatImpact = (d) => d.kind === "impact" && Array.isArray(d.inputs && d.inputs.excitations) && d.inputs.excitations[0] && (d.inputs.excitations[0].type || "flat") === "flat";
 
   function alarms() {
@@ -66,7 +68,7 @@
     const mode = h("select", { id: RI.uid("mode") }, h("option", { value: "length" }, "by length L"), h("option", { value: "depth" }, "by depth"));
     const modeField = h("div", { class: "field" }, h("label", { for: mode.id }, h("span", { class: "label" }, "Flat given"), h("span", { class: "cite" }, "Eq 9")), h("div", { class: "control" }, mode));
     g.appendChild(modeField);
-    const len = p.field(g, "quantity", e + "length", { label: "Flat length L", decl: "excitation_flat", defLabel: "default", cite: "Section 4.3", note: "up to the wheel radius" });
+    const len = p.field(g, "quantity", e + "length", { label: "Flat length L", decl: "excitation_flat", defLabel: "default", cite: "Section 4.3", note: "up to the wheel radius", cap: wheel(p) });
     const dep = p.field(g, "quantity", e + "depth", { label: "Flat depth", decl: "excitation_flat", note: "up to the depth of a flat as long as the wheel radius", placeholder: "from L", cite: "Eqs 8-9" });
     const syncMode = () => {
       const byDepth = RI.getPath(p.doc, e + "depth") !== undefined;
@@ -146,8 +148,8 @@
     // quantity, range, default and choices from the schema (the flat_sweep rows)
     p.field(g, "select", "inputs.shape", { label: "Flat shape", cite: "Eqs 8-9", labels: SHORT_SHAPE_LABELS });
     // a flat is at most as long as the wheel radius: the core checks that cap
-    p.field(g, "quantity", "inputs.length_min", { label: "Shortest flat", defLabel: "default", cite: "Fig 4-11", note: "up to the wheel radius" });
-    p.field(g, "quantity", "inputs.length_max", { label: "Longest flat", cite: "Fig 4-11", defLabel: "default", note: "up to the wheel radius" });
+    p.field(g, "quantity", "inputs.length_min", { label: "Shortest flat", defLabel: "default", cite: "Fig 4-11", note: "up to the wheel radius", cap: wheel(p) });
+    p.field(g, "quantity", "inputs.length_max", { label: "Longest flat", cite: "Fig 4-11", defLabel: "default", note: "up to the wheel radius", cap: wheel(p) });
     p.field(g, "count", "inputs.length_count", { label: "Number of lengths", cite: "grid rows" });
     p.field(g, "quantity", "inputs.speed_min", { label: "Lowest speed", cite: "Figs 4-10/4-11", defLabel: "default" });
     p.field(g, "quantity", "inputs.speed_max", { label: "Highest speed", cite: "Figs 4-10/4-11", defLabel: "default" });
@@ -250,7 +252,7 @@
     p.field(g, "select", "inputs.shape", { label: "Flat shape", cite: "Eqs 8-9", labels: SHORT_SHAPE_LABELS });
     // the lengths' range from the schema; shown by default: length_min to length_max
     // in length_count, as the core lays them out (1, 2, 3 in)
-    p.field(g, "list", "inputs.lengths", { label: "Flat lengths", note: "each up to the wheel radius", def: ["1 in", "2 in", "3 in"], cite: "Section 4.3" });
+    p.field(g, "list", "inputs.lengths", { label: "Flat lengths", note: "each up to the wheel radius", def: ["1 in", "2 in", "3 in"], cite: "Section 4.3", cap: wheel(p) });
     p.field(g, "quantity", "inputs.speed_min", { label: "Lowest speed scanned", cite: "Section 4.3", defLabel: "default" });
     p.field(g, "quantity", "inputs.speed_max", { label: "Highest speed scanned", cite: "Section 4.3", defLabel: "default" });
     const a = p.group("Advanced", { advanced: true });
@@ -278,6 +280,15 @@
         box,
         docs,
         () => {
+          // the flat lengths' ranges follow the wheel radius
+          [imp, sw, lo, dt].forEach((pn) =>
+            pn.fields.forEach((f) => {
+              if (f.spec.cap) {
+                f.render();
+                f.recheck();
+              }
+            })
+          );
           imp.changed();
           sw.changed();
           lo.changed();
