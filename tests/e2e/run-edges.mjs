@@ -285,7 +285,13 @@ async function main() {
     assert(/^Longest flat\b/.test(m1) && !/inputs\./.test(m1) && (await page.locator("#banner").isVisible()), "sweep message: " + m1);
     await input(page, "flat_sweep", "inputs.length_min").fill("0.5");
     await input(page, "flat_sweep", "inputs.length_max").fill("4");
-    // a flat longer than the wheel radius: the limit comes from another input (RWHL)
+    // run again: the sweep's banner goes (a refused input's message stays until a run)
+    const prevSweep = await doneMark(page, "flat_sweep");
+    await page.click("#panel-flat_sweep .btn.primary");
+    await panelDone(page, "flat_sweep", prevSweep);
+    assert(await page.locator("#banner").isHidden(), "the sweep's banner stays after its fix: " + (await page.locator("#banner").textContent()));
+    // a flat longer than the wheel radius: the limit comes from another input (RWHL), and
+    // the page checks it as the vehicle changes (the core would refuse it too)
     const lenField = '#panel-flat_impact .field[data-path="inputs.excitations[0].length"]';
     const details = page.locator("#panel-flat-vehicle details").first();
     if (!(await details.evaluate((d) => d.open))) await details.locator("summary").click();
@@ -305,7 +311,7 @@ async function main() {
     assert(!(await page.locator(lenField).evaluate((e) => e.classList.contains("invalid"))), "the message stays after the fix");
     assert(!(await page.locator(sweepMax).evaluate((e) => e.classList.contains("invalid"))), "the sweep's message stays after the fix");
     assert(/ to 18 in\b/.test(await hint(lenField)), "the preset's radius: " + (await hint(lenField)));
-    assert(await page.locator("#banner").isHidden(), "the banner stays after the fix");
+    assert(await page.locator("#banner").isHidden(), "the banner stays after the fix: " + (await page.locator("#banner").textContent()));
     return `"${m1.slice(0, 50)}…", "${m2.slice(0, 60)}…"`;
   });
 
