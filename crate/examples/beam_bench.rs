@@ -4,7 +4,7 @@
 use std::time::Instant;
 
 use railimpact::bench::thread_cpu_s;
-use railimpact::formulas::flat::{self, FlatShape};
+use railimpact::formulas::flat::FlatShape;
 use railimpact::impact::{BeamModel, Model};
 use railimpact::model::beam::supports::{N_BAYS_DEFAULT, TIE_SPACING_DEFAULT};
 use railimpact::model::beam::system::{Assembled, Vehicle};
@@ -21,17 +21,12 @@ fn flat_case() -> (Table42, Excitation, f64) {
     let t = presets::table4_2_flat();
     let v = 30.0 * MPH;
     let l = 2.0 * INCH;
-    let exc = Excitation::new(
-        v,
-        vec![Source::Flat {
-            shape: FlatShape::Rounded,
-            length_m: l,
-            depth_m: flat::depth(FlatShape::Rounded, l, t.rwhl),
-            radius_m: t.rwhl,
-            start_m: v * 1e-3,
-            period_m: None,
-        }],
-    );
+    let flat = sweep::FlatSpec {
+        shape: FlatShape::Rounded,
+        length_m: l,
+        radius_m: t.rwhl,
+    };
+    let exc = flat.excitation(v);
     (t, exc, 20e-3)
 }
 
