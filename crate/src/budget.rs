@@ -125,6 +125,17 @@ pub fn explain<T>(r: Result<T>) -> Result<T> {
     }
 }
 
+/// A run under the active budget, as every run reads it: checked at the start (on
+/// whichever thread runs it), at each progress report (`f` gets `progress` with that
+/// check in front) and a `Cancelled` it caused [`explain`]ed.
+pub fn guarded<T>(
+    progress: &mut dyn FnMut(f64) -> bool,
+    f: impl FnOnce(&mut dyn FnMut(f64) -> bool) -> Result<T>,
+) -> Result<T> {
+    check()?;
+    explain(f(&mut |x: f64| within() && progress(x)))
+}
+
 /// Runs `f` with `budget` active (none: unbounded), then restores the budget that was
 /// active before (also when `f` panics). `progress` callbacks inside see it through
 /// [`within`]; the result's `Cancelled` caused by the budget is [`explain`]ed.

@@ -36,46 +36,24 @@ impl Model {
         progress: &mut dyn FnMut(f64) -> bool,
     ) -> Result<(Summary, Option<History>)> {
         // the caller's wall-clock budget, if any, at the start and at each report
-        crate::budget::check()?;
-        let progress = &mut |f: f64| crate::budget::within() && progress(f);
-        // a run of peaks only (`rs.energy_account` off) without the energy quadratures
-        let peaks_only = !rs.energy_account;
-        crate::budget::explain(match self {
-            Model::Four(m) if peaks_only => sim::run(
-                &four_dof::Impact::peaks_only(m, exc),
-                exc,
-                t_end_s,
-                gap_s,
-                rs,
-                progress,
-            ),
-            Model::Four(m) => sim::run(
-                &four_dof::Impact::new(m, exc),
-                exc,
-                t_end_s,
-                gap_s,
-                rs,
-                progress,
-            ),
-            Model::Seven(m) if peaks_only => sim::run(
-                &seven_dof::Impact7::peaks_only(m, exc),
-                exc,
-                t_end_s,
-                gap_s,
-                rs,
-                progress,
-            ),
-            Model::Seven(m) => sim::run(
-                &seven_dof::Impact7::new(m, exc),
-                exc,
-                t_end_s,
-                gap_s,
-                rs,
-                progress,
-            ),
-            Model::Beam(m) => m
-                .run_full(exc, t_end_s, rs, progress)
-                .map(|(s, h, _)| (s, h)),
+        crate::budget::guarded(progress, |progress| {
+            // a lumped model's system; for a run of peaks only (`rs.energy_account` off)
+            // without the energy quadratures
+            macro_rules! lumped {
+                ($sys:expr) => {
+                    sim::run(&$sys, exc, t_end_s, gap_s, rs, progress)
+                };
+            }
+            let peaks_only = !rs.energy_account;
+            match self {
+                Model::Four(m) if peaks_only => lumped!(four_dof::Impact::peaks_only(m, exc)),
+                Model::Four(m) => lumped!(four_dof::Impact::new(m, exc)),
+                Model::Seven(m) if peaks_only => lumped!(seven_dof::Impact7::peaks_only(m, exc)),
+                Model::Seven(m) => lumped!(seven_dof::Impact7::new(m, exc)),
+                Model::Beam(m) => m
+                    .run_full(exc, t_end_s, rs, progress)
+                    .map(|(s, h, _)| (s, h)),
+            }
         })
     }
 

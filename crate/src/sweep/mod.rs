@@ -395,17 +395,17 @@ fn settling_run<const N: usize, S: crate::model::settle::Settle<N>>(
         keep_history: false,
         ..*rs
     };
-    // the caller's wall-clock budget as `Model::run` reads it: at the start of the cell
-    // (on whichever thread runs it) and at its progress reports
-    crate::budget::check()?;
-    crate::budget::explain(sim::run_until_settled(
-        sys,
-        exc,
-        flat.duration(speed_m_s, post_s),
-        FLAT_LEAD_S + flat.length_m / speed_m_s,
-        &rs,
-        &mut |_| crate::budget::within(),
-    ))
+    // the caller's wall-clock budget as `Model::run` reads it
+    crate::budget::guarded(&mut |_| true, |progress| {
+        sim::run_until_settled(
+            sys,
+            exc,
+            flat.duration(speed_m_s, post_s),
+            FLAT_LEAD_S + flat.length_m / speed_m_s,
+            &rs,
+            progress,
+        )
+    })
 }
 
 /// Result of a lift-off search for one flat.
