@@ -243,7 +243,14 @@ impl SevenDof {
     /// the mode shapes of Eqs 22-23 evaluated at L_o, one rail: the φ(L_t − L_o) terms
     /// dropped as the report does after Eq 28); the contact is the Hertz spring of the
     /// 4-DOF model (Table 4-1 rows 7-9), the pad stiffens as (½K_r·d)² in compression.
-    #[inline]
+    ///
+    /// Always inlined, here and in [`Lumped::forces`]: each caller (a stage, a step's end,
+    /// a sample, the energy) reads a few of the twenty results, and inlined the compiler
+    /// drops the rest. Called out of line it built all twenty through memory (31 % of a
+    /// 7-DOF sweep cell's instructions); inlined, a cell takes 14 % fewer instructions
+    /// and 12 % less time, the same cells to the bit (callgrind and `sweep_profile`). The
+    /// 4-DOF's `forces` stays `inline`: forced there, a cell took 4 % more instructions.
+    #[inline(always)]
     fn forces<const K: usize>(&self, y: &[f64; K], e: &Point) -> Forces7 {
         const { assert!(K >= N_MECH) };
         let q = &y[..NQ];
@@ -408,7 +415,7 @@ impl<const K: usize> Lumped<K> for Impact7<'_, K> {
         self.exc
     }
 
-    #[inline]
+    #[inline(always)]
     fn forces(&self, y: &[f64; K], e: &Point) -> Forces7 {
         self.model.forces(y, e)
     }
