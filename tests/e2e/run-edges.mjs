@@ -283,13 +283,21 @@ async function main() {
     await page.waitForFunction((sel) => document.querySelector(sel).classList.contains("invalid"), sweepField);
     const m1 = await page.locator(sweepField + " .msg").textContent();
     assert(/^Longest flat\b/.test(m1) && !/inputs\./.test(m1) && (await page.locator("#banner").isVisible()), "sweep message: " + m1);
+    // the banner follows the inputs: while the refused input is still marked it names
+    // it; once the user has changed it, it goes (the sweep has not run again yet)
     await input(page, "flat_sweep", "inputs.length_min").fill("0.5");
+    const still = await page.locator("#banner-text").textContent();
+    assert((await page.locator("#banner").isVisible()) && /Longest flat\b/.test(still), "the banner while the refused input is still marked: " + still);
     await input(page, "flat_sweep", "inputs.length_max").fill("4");
-    // run again: the sweep's banner goes (a refused input's message stays until a run)
+    await page.waitForFunction(() => document.querySelector("#banner").hidden, null, { timeout: 5000 });
+    const status = await page.locator("#panel-flat_sweep .status").first().textContent();
+    assert(!(await page.locator(sweepField).evaluate((e) => e.classList.contains("invalid"))), "the refused input is still marked after its change");
+    assert(/^Inputs changed: press /.test(status), "the sweep's status after the fix: " + status);
+    // run again: it calculates, and no banner comes back
     const prevSweep = await doneMark(page, "flat_sweep");
     await page.click("#panel-flat_sweep .btn.primary");
     await panelDone(page, "flat_sweep", prevSweep);
-    assert(await page.locator("#banner").isHidden(), "the sweep's banner stays after its fix: " + (await page.locator("#banner").textContent()));
+    assert(await page.locator("#banner").isHidden(), "a banner after the sweep's fix: " + (await page.locator("#banner").textContent()));
     // a flat longer than the wheel radius: the limit comes from another input (RWHL), and
     // the page checks it as the vehicle changes (the core would refuse it too)
     const lenField = '#panel-flat_impact .field[data-path="inputs.excitations[0].length"]';
@@ -312,7 +320,7 @@ async function main() {
     assert(!(await page.locator(sweepMax).evaluate((e) => e.classList.contains("invalid"))), "the sweep's message stays after the fix");
     assert(/ to 18 in\b/.test(await hint(lenField)), "the preset's radius: " + (await hint(lenField)));
     assert(await page.locator("#banner").isHidden(), "the banner stays after the fix: " + (await page.locator("#banner").textContent()));
-    return `"${m1.slice(0, 50)}…", "${m2.slice(0, 60)}…"`;
+    return `"${m1.slice(0, 50)}…", "${m2.slice(0, 60)}…"; sweep status after the fix, before its run: "${status.slice(0, 60)}"`;
   });
 
   await check("(p) measured profile: upload a CSV (FileReader), see it plotted, simulate it", async () => {

@@ -123,15 +123,19 @@
     return RI.units.core().formatNumber(x, sig || 4);
   };
 
-  // --- the error banner: one at a time, text only ---
+  // --- the error banner: one at a time, text only; `owner` the panel whose inputs it
+  // speaks of (that panel keeps it current as they change), none for the page's own ---
   RI.banner = {
-    show(text, kind) {
+    owner: null,
+    show(text, kind, owner) {
+      this.owner = owner || null;
       const b = RI.$("banner");
       RI.$("banner-text").textContent = text;
       b.className = "banner " + (kind || "error");
       b.hidden = false;
     },
     hide() {
+      this.owner = null;
       RI.$("banner").hidden = true;
     },
     get text() {

@@ -134,7 +134,20 @@
       else if (this.o.auto) this.markStale("Updating…");
       else this.markStale("Out of date: inputs changed; press " + (this.o.runLabel || "Run") + ".");
       if (this.o.auto) this.debounced();
-      else if (this.result) this.say("Inputs changed: press " + (this.o.runLabel || "Run") + " to update.", "stale");
+      // a result or the last run's refusal: either is now of other inputs
+      else if (this.result || /\berror\b/.test(this.status.className)) this.say("Inputs changed: press " + (this.o.runLabel || "Run") + " to update.", "stale");
+      this.followBanner();
+    }
+
+    /**
+     * The banner this panel raised follows its inputs: it names the first input still
+     * marked, and goes once none is (the status line says what the last run gave).
+     */
+    followBanner() {
+      if (RI.banner.owner !== this) return;
+      const still = this.fields.find((f) => f.error);
+      if (still) RI.banner.show("Check the marked input: " + still.error, "error", this);
+      else RI.banner.hide();
     }
 
     renderFields() {
@@ -166,8 +179,7 @@
       if (bad.length) {
         this.markStale("Out of date: " + bad[0].spec.label + " is not valid.");
         this.say("Fix the marked input" + (bad.length > 1 ? "s" : "") + " first.", "error");
-        RI.banner.show("Check the marked input: " + bad[0].error, "error");
-        RI.banner.owner = this;
+        RI.banner.show("Check the marked input: " + bad[0].error, "error", this);
         return;
       }
       this.fields.forEach((f) => {
@@ -248,8 +260,7 @@
       });
       this.say("Not calculated: " + worded.join("; "), "error");
       this.markStale("Out of date: the last inputs could not be calculated.");
-      RI.banner.show(first, "error");
-      RI.banner.owner = this;
+      RI.banner.show(first, "error", this);
     }
 
     /** The field whose path is the longest prefix of an error's field. */
