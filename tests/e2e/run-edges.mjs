@@ -320,7 +320,32 @@ async function main() {
     assert(!(await page.locator(sweepMax).evaluate((e) => e.classList.contains("invalid"))), "the sweep's message stays after the fix");
     assert(/ to 18 in\b/.test(await hint(lenField)), "the preset's radius: " + (await hint(lenField)));
     assert(await page.locator("#banner").isHidden(), "the banner stays after the fix: " + (await page.locator("#banner").textContent()));
-    return `"${m1.slice(0, 50)}…", "${m2.slice(0, 60)}…"; sweep status after the fix, before its run: "${status.slice(0, 60)}"`;
+    // a flat given by its depth: the deepest is the core's, for the shape and the wheel
+    // (R/16 rounded, R(1 - √3/2) freshly slid; R = 18 in)
+    const depField = '#panel-flat_impact .field[data-path="inputs.excitations[0].depth"]';
+    const mode = page.locator("#panel-flat_impact select:has(option[value=depth])");
+    const shape = page.locator('#panel-flat_impact .field[data-path="inputs.excitations[0].shape"] select');
+    await mode.selectOption("depth");
+    const rounded = await hint(depField);
+    assert(/ to 1\.125 in\b/.test(rounded), "rounded depth range: " + rounded);
+    await input(page, "flat_impact", "inputs.excitations[0].depth").fill("2");
+    await page.waitForFunction((sel) => document.querySelector(sel).classList.contains("invalid"), depField);
+    const m3 = await page.locator(depField + " .msg").textContent();
+    assert(/^Flat depth\b.* to 1\.125 in\b/.test(m3), "depth message: " + m3);
+    // freshly slid, 2 in is within range: the error goes and the impact runs
+    const prevFresh = await doneMark(page, "flat_impact");
+    await shape.selectOption("fresh");
+    await page.waitForFunction((sel) => !document.querySelector(sel).classList.contains("invalid"), depField);
+    const fresh = await hint(depField);
+    assert(/ to 2\.412 in\b/.test(fresh), "fresh depth range: " + fresh);
+    await panelDone(page, "flat_impact", prevFresh);
+    await shape.selectOption("rounded");
+    await page.waitForFunction((sel) => document.querySelector(sel).classList.contains("invalid"), depField);
+    const prevDepth = await doneMark(page, "flat_impact");
+    await input(page, "flat_impact", "inputs.excitations[0].depth").fill("0.05");
+    await panelDone(page, "flat_impact", prevDepth);
+    await mode.selectOption("length");
+    return `"${m1.slice(0, 50)}…", "${m2.slice(0, 60)}…", "${m3.slice(0, 60)}…", fresh "${fresh}"; sweep status after the fix, before its run: "${status.slice(0, 60)}"`;
   });
 
   await check("(p) measured profile: upload a CSV (FileReader), see it plotted, simulate it", async () => {

@@ -126,6 +126,18 @@ pub fn depth(shape: FlatShape, l_m: f64, r_m: f64) -> f64 {
     }
 }
 
+/// The longest flat a wheel of radius `r_m` may carry, m: the radius itself, a chord
+/// subtending ~58° (far beyond any service flat). Every flat input is checked against it.
+pub fn max_length(r_m: f64) -> f64 {
+    r_m
+}
+
+/// The depth of the longest flat ([`max_length`]) of `shape` on a wheel of radius `r_m`,
+/// m: the cap of a flat given by its depth (R/16 rounded, R(1 − √3/2) freshly slid).
+pub fn max_depth(shape: FlatShape, r_m: f64) -> f64 {
+    depth(shape, max_length(r_m), r_m)
+}
+
 /// Length for a shape, m.
 pub fn length(shape: FlatShape, d_m: f64, r_m: f64) -> f64 {
     match shape {
@@ -137,6 +149,18 @@ pub fn length(shape: FlatShape, d_m: f64, r_m: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_deepest_flat_is_that_of_a_chord_as_long_as_the_radius() {
+        let r = 0.4572; // 18 in
+        assert!((max_depth(FlatShape::Rounded, r) - r / 16.0).abs() < 1e-15);
+        let fresh = r * (1.0 - 3f64.sqrt() / 2.0);
+        assert!((max_depth(FlatShape::Fresh, r) - fresh).abs() < 1e-15);
+        for shape in [FlatShape::Rounded, FlatShape::Fresh] {
+            let d = max_depth(shape, r);
+            assert!((length(shape, d, r) - max_length(r)).abs() < 1e-12);
+        }
+    }
 
     #[test]
     fn the_sin_cos_kernel_matches_the_library_to_an_ulp() {

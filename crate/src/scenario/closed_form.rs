@@ -255,7 +255,7 @@ fn flat_shape(o: &mut Obj<'_>) -> Result<flat::FlatShape> {
 /// Reads a flat given by `length` or `depth` on radius `r`, checking that it fits the
 /// wheel. Returns (length m, depth m).
 pub fn flat_size(o: &mut Obj<'_>, shape: flat::FlatShape, r: f64) -> Result<(f64, f64)> {
-    let max_len = r; // a chord subtending ~58°: far beyond any service flat
+    let max_len = flat::max_length(r);
     let lpath = o.path_of("length");
     match (o.has("length"), o.has("depth")) {
         (true, true) => Err(Error::invalid(
@@ -263,7 +263,7 @@ pub fn flat_size(o: &mut Obj<'_>, shape: flat::FlatShape, r: f64) -> Result<(f64
             "give either length or depth, not both",
         )),
         (false, true) => {
-            let max_d = flat::depth(shape, max_len, r);
+            let max_d = flat::max_depth(shape, r);
             // the declared range, capped at the depth of the longest flat
             let d = o.get_capped(&inputs::flat_geometry::DEPTH, max_d)?;
             Ok((flat::length(shape, d, r), d))

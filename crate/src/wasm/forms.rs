@@ -10,6 +10,7 @@ use wasm_bindgen::prelude::*;
 
 use super::{errors_to_js, set, to_js};
 use crate::error::Error;
+use crate::formulas::flat::{self, FlatShape};
 use crate::units::{self, Quantity, Stored, System};
 
 /// A value typed into a field: `{ si, doc }`, `doc` what the document stores (a bare
@@ -67,6 +68,22 @@ pub fn redisplay(value: f64, unit: &str, system_name: &str) -> Result<JsValue, J
     let shown = if u.is_empty() { unit } else { u };
     put(&o, "unit", &JsValue::from_str(shown));
     Ok(o.into())
+}
+
+/// The deepest flat of `shape` ("rounded" or "fresh") on a wheel of radius `radius_m`
+/// (m), m: the cap the core checks a flat's depth against (`flat::max_depth`), for the
+/// page's range hint. NaN for another shape or a radius that is not positive and finite.
+#[wasm_bindgen(js_name = flatDepthCap)]
+pub fn flat_depth_cap(shape: &str, radius_m: f64) -> f64 {
+    let shape = match shape {
+        "rounded" => FlatShape::Rounded,
+        "fresh" => FlatShape::Fresh,
+        _ => return f64::NAN,
+    };
+    if !(radius_m > 0.0 && radius_m.is_finite()) {
+        return f64::NAN;
+    }
+    flat::max_depth(shape, radius_m)
 }
 
 /// `x` with `sig` significant figures as the page shows numbers ("—" when not finite).

@@ -69,7 +69,17 @@
     const modeField = h("div", { class: "field" }, h("label", { for: mode.id }, h("span", { class: "label" }, "Flat given"), h("span", { class: "cite" }, "Eq 9")), h("div", { class: "control" }, mode));
     g.appendChild(modeField);
     const len = p.field(g, "quantity", e + "length", { label: "Flat length L", decl: "excitation_flat", defLabel: "default", cite: "Section 4.3", note: "up to the wheel radius", cap: wheel(p) });
-    const dep = p.field(g, "quantity", e + "depth", { label: "Flat depth", decl: "excitation_flat", note: "up to the depth of a flat as long as the wheel radius", placeholder: "from L", cite: "Eqs 8-9" });
+    // the deepest flat is the core's (flat::max_depth): it follows the shape and the wheel
+    const shapeOf = () => RI.getPath(p.doc, e + "shape") || "rounded";
+    const depthCap = () => RI.units.core().flatDepthCap(shapeOf(), RI.vehicle.wheelRadius(p.doc));
+    const dep = p.field(g, "quantity", e + "depth", { label: "Flat depth", decl: "excitation_flat", note: "up to the depth of a flat as long as the wheel radius", placeholder: "from L", cite: "Eqs 8-9", cap: depthCap });
+    let shown = shapeOf();
+    p.o.onChange = () => {
+      if (shapeOf() === shown) return;
+      shown = shapeOf();
+      dep.render();
+      dep.recheck();
+    };
     const syncMode = () => {
       const byDepth = RI.getPath(p.doc, e + "depth") !== undefined;
       mode.value = byDepth ? "depth" : "length";
