@@ -7,8 +7,8 @@ use crate::solver::{LastStages, Ode};
 
 /// The state length of a run of peaks only, for a model of `all` states whose first
 /// `motion` are its motion: the motion alone, or (the crate's feature `compact`, the
-/// page's small wasm) all of them, so the runner is compiled once per model. The one
-/// place that feature is read.
+/// page's small wasm) all of them, so the runner is compiled once per model. Where that
+/// feature is read for the state; the 7-DOF forces' inlining reads it too.
 pub const fn peaks_only_states(all: usize, motion: usize) -> usize {
     if cfg!(feature = "compact") {
         all

@@ -248,9 +248,12 @@ impl SevenDof {
     /// a sample, the energy) reads a few of the twenty results, and inlined the compiler
     /// drops the rest. Called out of line it built all twenty through memory (31 % of a
     /// 7-DOF sweep cell's instructions); inlined, a cell takes 14 % fewer instructions
-    /// and 12 % less time, the same cells to the bit (callgrind and `sweep_profile`). The
-    /// 4-DOF's `forces` stays `inline`: forced there, a cell took 4 % more instructions.
-    #[inline(always)]
+    /// and 10 % less time, the same cells to the bit (callgrind and `railimpact bench`).
+    /// Not in the `compact` build (the page's small wasm, which runs no time-domain kind):
+    /// 3.4 KB there for nothing. The 4-DOF's `forces` stays `inline`: forced there, a cell
+    /// took 4 % more instructions.
+    #[cfg_attr(not(feature = "compact"), inline(always))]
+    #[cfg_attr(feature = "compact", inline)]
     fn forces<const K: usize>(&self, y: &[f64; K], e: &Point) -> Forces7 {
         const { assert!(K >= N_MECH) };
         let q = &y[..NQ];
@@ -415,7 +418,9 @@ impl<const K: usize> Lumped<K> for Impact7<'_, K> {
         self.exc
     }
 
-    #[inline(always)]
+    // always inlined as `SevenDof::forces` is (its doc says why)
+    #[cfg_attr(not(feature = "compact"), inline(always))]
+    #[cfg_attr(feature = "compact", inline)]
     fn forces(&self, y: &[f64; K], e: &Point) -> Forces7 {
         self.model.forces(y, e)
     }
