@@ -162,6 +162,7 @@ async function tableChecks(base) {
       const page = await openPage(ctx, base + "index.html", "tables " + size.name);
       const bad = [];
       const seen = [];
+      let values = 0;
       for (const s of SECTIONS) {
         await showSection(page, s);
         if (s === "validation") await page.waitForFunction(() => /rows pass/.test(document.querySelector("#panel-validation .status").textContent), null, { timeout: 90000 });
@@ -189,6 +190,15 @@ async function tableChecks(base) {
               if (!first.classList.contains("mark")) out.bad.push(`${name.slice(0, 40)}: the card starts with "${first.textContent.slice(0, 20)}", not the verdict`);
             }
           });
+          // a value (with its note) stays inside its box: the rail box's "17.28 kip (32.9 %
+          // of the peak)" ran past the box's edge at 1024 px before it could wrap
+          document.querySelectorAll("main .section:not([hidden]) .value-row dd").forEach((dd) => {
+            if (!vis(dd)) return;
+            const c = (dd.closest(".railbox") || box(dd)).getBoundingClientRect();
+            const r = dd.getBoundingClientRect();
+            if (r.right > c.right + 1 || dd.scrollWidth > dd.clientWidth + 1) out.bad.push(`value "${dd.textContent.slice(0, 40)}" (${Math.round(r.left)}-${Math.round(r.right)}, ${dd.scrollWidth} px of text) outside its box ${Math.round(c.left)}-${Math.round(c.right)}`);
+            out.values = (out.values || 0) + 1;
+          });
           if (document.documentElement.scrollWidth > innerWidth + 1) out.bad.push(`the page scrolls sideways: ${document.documentElement.scrollWidth} px in ${innerWidth}`);
           document.querySelectorAll("main .section:not([hidden]) button, main .section:not([hidden]) label.btn, main .section:not([hidden]) summary, [role=tab], .toolbar .btn, .toolbar .seg-btn").forEach((b) => {
             if (!vis(b)) return;
@@ -199,12 +209,14 @@ async function tableChecks(base) {
         });
         r.bad.forEach((b) => bad.push(`${s}: ${b}`));
         if (r.small.length) bad.push(`${s}: tap targets under 44 px: ${[...new Set(r.small)].slice(0, 6).join(", ")}`);
-        seen.push(`${s}: ${r.seen.join(", ")}`);
+        seen.push(`${s}: ${r.seen.join(", ")}; ${r.values || 0} values`);
+        values += r.values || 0;
       }
       console.log("      " + seen.join("\n      "));
       await page.close();
       assert(!bad.length, bad.length + " problem(s):\n    " + bad.join("\n    "));
-      return `${seen.length} sections`;
+      assert(values > 20, `only ${values} values seen`);
+      return `${seen.length} sections, ${values} values inside their boxes`;
     });
   }
 }

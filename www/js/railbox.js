@@ -69,8 +69,10 @@
     return t.si_rows.map((row) => ({ label: row[l], exceeded: row[ex] === "exceeded", pct: row[pct], reach: typeof row[reach] === "number" ? row[reach] : null }));
   }
 
-  function row(label, text, key, si) {
-    return h("div", { class: "value-row", dataset: key ? { key, si: String(si) } : null }, h("dt", null, label), h("dd", null, text));
+  /** A value row; `note` (optional) follows the value and wraps below it as a whole. */
+  function row(label, text, key, si, note) {
+    const dd = note ? h("dd", { class: "with-note" }, h("span", null, text), " ", h("span", null, note)) : h("dd", null, text);
+    return h("div", { class: "value-row", dataset: key ? { key, si: String(si) } : null }, h("dt", null, label), dd);
   }
 
   /** The box for `doc`, or a note saying why there is none. */
@@ -104,7 +106,7 @@
         row("Rail base stress (tension)", f("base_stress"), "base_stress", g("base_stress").si),
         row("Rail head stress", f("head_stress"), "head_stress", g("head_stress").si),
         row("Rail deflection", f("deflection"), "deflection", g("deflection").si),
-        row("Most loaded rail seat", f("rail_seat_load") + " (" + RI.fmt(100 * share.si, 3) + " % of the peak)", "rail_seat_load", seat.si),
+        row("Most loaded rail seat", f("rail_seat_load"), "rail_seat_load", seat.si, "(" + RI.fmt(100 * share.si, 3) + " % of the peak)"),
         row("Limits exceeded", String(g("limits_exceeded").si) + " of " + rows.length, "limits_exceeded", g("limits_exceeded").si)
       ),
       over.length ? h("ul", { class: "railbox-over" }, over.map((w) => h("li", null, w))) : h("p", { class: "railbox-ok" }, "No limit of the set is exceeded.")
