@@ -6,7 +6,7 @@ use super::excitation_inputs::ImpactScenario;
 use super::inputs::Axis;
 use super::vehicle::{solver_inputs, vehicle_for_model, SolverInputs, VehicleTable};
 use crate::error::{Error, Result};
-use crate::formulas::flat::FlatShape;
+use crate::formulas::flat::{self, FlatShape};
 use crate::formulas::joint::JointGeometry;
 use crate::impact::Model;
 use crate::input::{Obj, Range};
@@ -292,7 +292,7 @@ pub(super) fn flat_length_range(c: &FlatCommon) -> Range {
 
 /// The flat lengths a wheel of radius `rwhl` (m) allows: up to its radius.
 pub(super) fn flat_lengths_up_to(rwhl: f64) -> Range {
-    Range::new(1e-4, rwhl)
+    Range::new(1e-4, flat::max_length(rwhl))
 }
 
 pub(super) fn joint_common(o: &mut Obj<'_>) -> Result<(VehicleTable, JointGeometry, SolverInputs)> {
