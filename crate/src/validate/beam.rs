@@ -3,7 +3,7 @@
 //! balance) and the report's figures with the beam model, each with its ratio and, where
 //! the beam model differs from the lumped model on purpose, the reading of why.
 
-use crate::formulas::flat::{self, FlatShape};
+use crate::formulas::flat::FlatShape;
 use crate::model::beam::rail::BeamRail;
 use crate::model::beam::receptance::receptance;
 use crate::model::beam::run::{run, run_assembled, BeamSettings};
@@ -15,6 +15,7 @@ use crate::model::beam::supports::{
 use crate::model::beam::system::{Assembled, Vehicle};
 use crate::model::excitation::{Excitation, Source};
 use crate::presets;
+use crate::sweep::{FlatSpec, FLAT_POST_S};
 use crate::units::{INCH, KIP, LB_PER_IN, MPH};
 use crate::validation_row::Row;
 
@@ -424,22 +425,6 @@ fn sleeper_passing_row(rows: &mut Vec<Row>) {
     ));
 }
 
-/// The excitation of one rounded flat of length `l` (m) on wheel radius `r` (m),
-/// first touching 1 ms after the start.
-fn flat_exc(l: f64, r: f64, v: f64) -> Excitation {
-    Excitation::new(
-        v,
-        vec![Source::Flat {
-            shape: FlatShape::Rounded,
-            length_m: l,
-            depth_m: flat::depth(FlatShape::Rounded, l, r),
-            radius_m: r,
-            start_m: v * 1e-3,
-            period_m: None,
-        }],
-    )
-}
-
 /// The report's beam-comparable figures: Joint No. 50 at 65 mph (Section 4.2) and the
 /// 1 in flat under the empty car at 55 mph (Section 4.3), with the energy balance.
 fn report_rows(rows: &mut Vec<Row>) {
@@ -503,7 +488,12 @@ fn flat_empty_rows(rows: &mut Vec<Row>) {
     let set = BeamSettings::default();
     let e = presets::table4_2_flat_empty();
     let v = 55.0 * MPH;
-    let exc = flat_exc(INCH, e.rwhl, v);
+    let flat = FlatSpec {
+        shape: FlatShape::Rounded,
+        length_m: INCH,
+        radius_m: e.rwhl,
+    };
+    let exc = flat.excitation(v);
     let r = BeamTrack::from_table42(&e, TIE_SPACING_DEFAULT, N_BAYS_DEFAULT).and_then(|tr| {
         let m = Assembled::new(
             &tr,
@@ -511,7 +501,7 @@ fn flat_empty_rows(rows: &mut Vec<Row>) {
             set.mode_cutoff_hz,
             set.rail_damping_ratio,
         )?;
-        run_assembled(&m, &exc, 1e-3 + INCH / v + 20e-3, &set, &mut |_| true)
+        run_assembled(&m, &exc, flat.duration(v, FLAT_POST_S), &set, &mut |_| true)
     });
     let r = match r {
         Ok(r) => r,
