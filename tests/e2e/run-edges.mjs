@@ -313,11 +313,18 @@ async function main() {
     const sweepMax = '#panel-flat_sweep .field[data-path="inputs.length_max"]';
     assert(/ to 1\.99 in\b/.test(await hint(lenField)) && / to 1\.99 in\b/.test(m2), "hint or message without the radius: " + (await hint(lenField)) + " / " + m2);
     assert(/ to 1\.99 in\b/.test(await hint(sweepMax)) && (await page.locator(sweepMax).evaluate((e) => e.classList.contains("invalid"))), "sweep's longest flat: " + (await hint(sweepMax)));
+    // the lift-off list (1, 2, 3 in) and the detector's flat follow it too
+    const liftLengths = '#panel-flat_liftoff .field[data-path="inputs.lengths"]';
+    const detLength = '#panel-flat_detector .field[data-path="inputs.defect.length"]';
+    const lm = await page.locator(liftLengths + " .msg").textContent();
+    assert(/ to 1\.99 in\b/.test(await hint(liftLengths)) && /^Flat lengths\b.*value 2 is out of range/.test(lm), "lift-off lengths: " + (await hint(liftLengths)) + " / " + lm);
+    assert(/ to 1\.99 in\b/.test(await hint(detLength)) && (await page.locator(detLength).evaluate((e) => e.classList.contains("invalid"))), "detector's flat length: " + (await hint(detLength)));
     const prev = await doneMark(page, "flat_impact");
     await page.locator('#panel-flat-vehicle .field[data-path="inputs.vehicle_track.rwhl"] input').fill("");
     await panelDone(page, "flat_impact", prev);
     assert(!(await page.locator(lenField).evaluate((e) => e.classList.contains("invalid"))), "the message stays after the fix");
     assert(!(await page.locator(sweepMax).evaluate((e) => e.classList.contains("invalid"))), "the sweep's message stays after the fix");
+    for (const sel of [liftLengths, detLength]) assert(!(await page.locator(sel).evaluate((e) => e.classList.contains("invalid"))), sel + ": the message stays after the fix");
     assert(/ to 18 in\b/.test(await hint(lenField)), "the preset's radius: " + (await hint(lenField)));
     assert(await page.locator("#banner").isHidden(), "the banner stays after the fix: " + (await page.locator("#banner").textContent()));
     // a flat given by its depth: the deepest is the core's, for the shape and the wheel

@@ -114,6 +114,9 @@
       return "";
     }
 
+    /** The hint under the input (a field with a range shows it there). */
+    renderHint() {}
+
     /**
      * A message in the user's words: the field named by its label (not its document
      * path), and its allowed range with the unit.
@@ -232,6 +235,13 @@
       this.input.value = v === undefined || v === null ? "" : RI.fmt(this.toDisplay(this.si()), 6);
       const def = typeof s.def === "function" ? s.def() : s.def;
       this.input.placeholder = typeof def === "number" ? RI.fmt(this.toDisplay(def), 6) : s.placeholder || "";
+      this.renderHint();
+    }
+
+    /** The hint under the input: the range, the default, the note. */
+    renderHint() {
+      const s = this.spec;
+      const def = typeof s.def === "function" ? s.def() : s.def;
       const bits = [];
       if (this.rangeText()) bits.push(this.rangeText());
       if (typeof def === "number") bits.push((s.defLabel || "preset") + " " + RI.fmt(this.toDisplay(def), 4) + (this.unitText() ? " " + this.unitText() : ""));
@@ -360,6 +370,11 @@
       this.input.value = Array.isArray(v) ? show(v) : "";
       const def = typeof this.spec.def === "function" ? this.spec.def() : this.spec.def;
       this.input.placeholder = def ? show(def) : "";
+      this.renderHint();
+    }
+
+    /** The hint under the input: the format, the range, the note. */
+    renderHint() {
       const bits = ["comma-separated"];
       if (this.spec.min !== undefined) bits.push(this.rangeText().replace(/^each /, ""));
       if (this.spec.maxLen) bits.push("up to " + this.spec.maxLen + " values");

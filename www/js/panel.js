@@ -117,6 +117,7 @@
       spec = RI.schema.apply(doc.kind, path, spec);
       const f = RI.fields[kind](spec, RI.bind(docs || (() => [this.doc]), path), () => this.changed());
       this.fields.push(f);
+      if (f.spec.cap) f.capShown = f.maxSi();
       box.appendChild(f.el);
       return f;
     }
@@ -126,7 +127,23 @@
       this.fields.push(f);
     }
 
+    /**
+     * A field whose range follows the scenario (spec.cap: a flat's length the wheel radius,
+     * its depth the shape too) shows it anew and checks its value against it once it moved.
+     */
+    followCaps() {
+      this.fields.forEach((f) => {
+        if (!f.spec.cap) return;
+        const max = f.maxSi();
+        if (max === f.capShown) return;
+        f.capShown = max;
+        f.renderHint();
+        f.recheck();
+      });
+    }
+
     changed() {
+      this.followCaps();
       if (this.o.onChange) this.o.onChange(this);
       RI.state.save();
       const bad = this.fields.find((f) => f.error && !f.coreError);

@@ -73,13 +73,6 @@
     const shapeOf = () => RI.getPath(p.doc, e + "shape") || "rounded";
     const depthCap = () => RI.units.core().flatDepthCap(shapeOf(), RI.vehicle.wheelRadius(p.doc));
     const dep = p.field(g, "quantity", e + "depth", { label: "Flat depth", decl: "excitation_flat", note: "up to the depth of a flat as long as the wheel radius", placeholder: "from L", cite: "Eqs 8-9", cap: depthCap });
-    let shown = shapeOf();
-    p.o.onChange = () => {
-      if (shapeOf() === shown) return;
-      shown = shapeOf();
-      dep.render();
-      dep.recheck();
-    };
     const syncMode = () => {
       const byDepth = RI.getPath(p.doc, e + "depth") !== undefined;
       mode.value = byDepth ? "depth" : "length";
@@ -290,15 +283,7 @@
         box,
         docs,
         () => {
-          // the flat lengths' ranges follow the wheel radius
-          [imp, sw, lo, dt].forEach((pn) =>
-            pn.fields.forEach((f) => {
-              if (f.spec.cap) {
-                f.render();
-                f.recheck();
-              }
-            })
-          );
+          // each panel's capped fields follow the wheel radius (Panel.followCaps)
           imp.changed();
           sw.changed();
           lo.changed();
